@@ -1,0 +1,100 @@
+/*
+ * accel.cpp: see accel.h.
+ */
+#include "accel/accel.h"
+
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+namespace icr {
+namespace {
+
+bool valid_direction(Vec3 d) { return is_finite(d) && dot(d, d) > 1e-20f; }
+
+void report_embree_error(void*, RTCError code, const char* message) {
+  if (code != RTC_ERROR_NONE) throw std::runtime_error(std::string("Embree: ") + (message ? message : "error"));
+}
+
+}  // namespace
+
+Accel::Accel(const Scene& scene) : scene_(scene) {
+  device_ = rtcNewDevice(nullptr);
+  if (!device_) throw std::runtime_error("Embree: cannot create a device");
+  rtcSetDeviceErrorFunction(device_, report_embree_error, nullptr);
+  rtc_scene_ = rtcNewScene(device_);
+  rtcSetSceneBuildQuality(rtc_scene_, RTC_BUILD_QUALITY_HIGH);
+  RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                               3 * sizeof(float), scene.positions.size()));
+  for (size_t i = 0; i < scene.positions.size(); ++i) {
+    vertices[3 * i] = scene.positions[i].x;
+    vertices[3 * i + 1] = scene.positions[i].y;
+    vertices[3 * i + 2] = scene.positions[i].z;
+  }
+  auto* triangles = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                                   3 * sizeof(uint32_t), scene.triangle_count()));
+  std::memcpy(triangles, scene.indices.data(), scene.indices.size() * sizeof(uint32_t));
+  rtcCommitGeometry(geom);
+  rtcAttachGeometry(rtc_scene_, geom);
+  rtcReleaseGeometry(geom);
+  rtcCommitScene(rtc_scene_);
+  // Offsets scale with the scene's coordinates: float error grows with |p|.
+  offset_scale_ = 2e-5f * std::max(1e-3f, max_abs_component(vmax(-scene.bounds.lo, scene.bounds.hi)));
+}
+
+Accel::~Accel() {
+  if (rtc_scene_) rtcReleaseScene(rtc_scene_);
+  if (device_) rtcReleaseDevice(device_);
+}
+
+Vec3 Accel::offset_origin(Vec3 p, Vec3 n, Vec3 dir) const {
+  const float side = dot(n, dir) >= 0 ? 1.0f : -1.0f;
+  return p + n * (side * offset_scale_);
+}
+
+bool Accel::intersect(Vec3 o, Vec3 d, float tfar, Hit& hit, RayKind kind, RayCounts& counts) const {
+  if (!valid_direction(d) || !is_finite(o)) return false;
+  counts.add(kind);
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit rh;
+  rh.ray.org_x = o.x; rh.ray.org_y = o.y; rh.ray.org_z = o.z;
+  rh.ray.dir_x = d.x; rh.ray.dir_y = d.y; rh.ray.dir_z = d.z;
+  rh.ray.tnear = 0.0f;
+  rh.ray.tfar = tfar;
+  rh.ray.mask = 0xffffffffu;
+  rh.ray.flags = 0;
+  rh.ray.time = 0;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(rtc_scene_, &context, &rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+  hit.t = rh.ray.tfar;
+  hit.tri = rh.hit.primID;
+  hit.b1 = rh.hit.u;
+  hit.b2 = rh.hit.v;
+  const Vec3 a = scene_.vertex(hit.tri, 0), b = scene_.vertex(hit.tri, 1), c = scene_.vertex(hit.tri, 2);
+  hit.position = a * (1 - hit.b1 - hit.b2) + b * hit.b1 + c * hit.b2;
+  hit.geometric_normal = normalize(cross(b - a, c - a));
+  return true;
+}
+
+bool Accel::occluded(Vec3 o, Vec3 d, float tfar, RayKind kind, RayCounts& counts) const {
+  if (!valid_direction(d) || !is_finite(o)) return true;
+  counts.add(kind);
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRay ray;
+  ray.org_x = o.x; ray.org_y = o.y; ray.org_z = o.z;
+  ray.dir_x = d.x; ray.dir_y = d.y; ray.dir_z = d.z;
+  ray.tnear = 0.0f;
+  ray.tfar = tfar;
+  ray.mask = 0xffffffffu;
+  ray.flags = 0;
+  ray.time = 0;
+  rtcOccluded1(rtc_scene_, &context, &ray);
+  return ray.tfar < 0;  // Embree sets tfar to -inf on a hit
+}
+
+}  // namespace icr

@@ -1,0 +1,55 @@
+/*
+ * accel.h: the Embree device and scene, built once from the Scene's triangle soup.
+ * intersect() wraps rtcIntersect1, occluded() wraps rtcOccluded1. Rays with a non-finite
+ * or zero direction are never handed to Embree (Debian's Embree asserts on them).
+ */
+#pragma once
+#include <cstdint>
+
+#include <embree3/rtcore.h>
+
+#include "core/math.h"
+#include "scene/scene.h"
+
+namespace icr {
+
+enum class RayKind { primary, shadow, hemisphere, path, count };
+
+// Rays traced by one thread, by kind; summed over threads for --stats.
+struct RayCounts {
+  uint64_t by_kind[int(RayKind::count)] = {};
+  void add(RayKind k) { ++by_kind[int(k)]; }
+  RayCounts& operator+=(const RayCounts& o) {
+    for (int i = 0; i < int(RayKind::count); ++i) by_kind[i] += o.by_kind[i];
+    return *this;
+  }
+};
+
+struct Hit {
+  float t = 0;
+  uint32_t tri = 0;
+  float b1 = 0, b2 = 0;  // barycentrics of corners 1 and 2
+  Vec3 position;         // from barycentrics: more accurate than origin + t * dir
+  Vec3 geometric_normal; // unit, counter-clockwise winding
+};
+
+class Accel {
+ public:
+  explicit Accel(const Scene& scene);
+  ~Accel();
+  Accel(const Accel&) = delete;
+  Accel& operator=(const Accel&) = delete;
+
+  bool intersect(Vec3 origin, Vec3 dir, float tfar, Hit& hit, RayKind kind, RayCounts& counts) const;
+  bool occluded(Vec3 origin, Vec3 dir, float tfar, RayKind kind, RayCounts& counts) const;
+  // A ray origin just off the surface on the side that `dir` leaves towards.
+  Vec3 offset_origin(Vec3 p, Vec3 geometric_normal, Vec3 dir) const;
+
+ private:
+  const Scene& scene_;
+  RTCDevice device_ = nullptr;
+  RTCScene rtc_scene_ = nullptr;
+  float offset_scale_ = 1e-4f;
+};
+
+}  // namespace icr

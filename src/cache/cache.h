@@ -1,0 +1,67 @@
+/*
+ * cache.h: the one interface behind which the four access variants sit.
+ *   tra  single-threaded, no access control (refuses more than one thread)
+ *   lck  one tbb::mutex around every lookup and insert
+ *   lw   a global cache read by all, one local cache per thread written by it, merged at end_frame()
+ *   wf   one shared wait-free octree (octree.h)
+ * All variants store records in the same Octree and weigh them with the same functions
+ * (weights.h); they differ only in how threads reach the records.
+ */
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cache/octree.h"
+
+namespace icr {
+
+enum class CacheVariant { tra, lck, lw, wf };
+CacheVariant parse_cache_variant(const std::string& name);  // throws InputError
+const char* variant_name(CacheVariant v);
+
+struct CacheConfig {
+  Vec3 lo, hi;                  // the region records may occupy
+  float accuracy = 0.2f;        // Ward's a
+  size_t max_bytes = size_t(4) << 30;
+  int threads = 1;
+};
+
+struct CacheStats {
+  uint64_t records = 0;         // records held (after merging, for LW)
+  uint64_t records_inserted = 0;
+  uint64_t records_lost = 0;    // inserted but unreachable: must be 0
+  size_t cache_bytes = 0;
+  double lock_wait_s = 0;       // LCK
+  double merge_s = 0;           // LW
+  uint64_t cas_races = 0;       // WF (and any variant over the shared octree)
+  std::vector<uint64_t> records_per_thread;  // LW
+};
+
+class IrradianceCache {
+ public:
+  virtual ~IrradianceCache() = default;
+  virtual CacheVariant variant() const = 0;
+  // Interpolated irradiance at (x, n) for bounce level `level`; false on a miss.
+  virtual bool lookup(Vec3 x, Vec3 n, uint32_t level, Vec3& irradiance) = 0;
+  // Stores a record with influence radius `influence` (world units).
+  virtual void insert(const Record& record, float influence) = 0;
+  // Called between frames, with no lookup or insert in flight.
+  virtual void end_frame() {}
+  // Every record the cache holds (globally visible ones; call after end_frame()).
+  virtual const Octree& global() const = 0;
+  virtual CacheStats stats() const = 0;
+};
+
+std::unique_ptr<IrradianceCache> make_cache(CacheVariant variant, const CacheConfig& config);
+
+// The per-variant factories (one file each).
+std::unique_ptr<IrradianceCache> make_tra_cache(const CacheConfig& config);
+std::unique_ptr<IrradianceCache> make_lck_cache(const CacheConfig& config);
+std::unique_ptr<IrradianceCache> make_lw_cache(const CacheConfig& config);
+std::unique_ptr<IrradianceCache> make_wf_cache(const CacheConfig& config);
+
+// Counts records of an octree that an insert reached but no walk can find (0 unless broken).
+uint64_t lost_records(const Octree& tree);
+
+}  // namespace icr

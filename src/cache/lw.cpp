@@ -1,0 +1,92 @@
+/*
+ * lw.cpp: LW, local write. Every thread reads the global cache and its own local cache, and
+ * writes only its local cache (a tbb::enumerable_thread_specific). end_frame() merges the
+ * local caches into the global one, serially, between frames, and empties them. Within a
+ * frame threads share nothing they compute, so LW computes more records than WF.
+ */
+#include <chrono>
+#include <memory>
+
+#include <tbb/enumerable_thread_specific.h>
+
+#include "cache/cache.h"
+
+namespace icr {
+namespace {
+
+class LwCache final : public IrradianceCache {
+ public:
+  explicit LwCache(const CacheConfig& c)
+      : config_(c), global_(std::make_unique<Octree>(c.lo, c.hi, c.max_bytes)),
+        locals_([this] { return Local(config_); }) {}
+  CacheVariant variant() const override { return CacheVariant::lw; }
+
+  bool lookup(Vec3 x, Vec3 n, uint32_t level, Vec3& e) override {
+    // The global cache changes only in end_frame(), when no lookup runs, so reading it needs
+    // no synchronisation; the local cache belongs to this thread alone.
+    if (global_->interpolate(x, n, level, config_.accuracy, e)) return true;
+    Local& local = locals_.local();
+    return local.tree && local.tree->interpolate(x, n, level, config_.accuracy, e);
+  }
+  void insert(const Record& r, float influence) override {
+    Local& local = locals_.local();
+    if (!local.tree) local.tree = std::make_unique<Octree>(config_.lo, config_.hi, config_.max_bytes);
+    local.tree->insert(r, influence, local.counters);
+    local.influence.push_back(influence);
+    ++local.records_total;
+  }
+  void end_frame() override {
+    const auto start = std::chrono::steady_clock::now();
+    OctreeCounters counters;
+    for (Local& local : locals_) {
+      if (!local.tree) continue;
+      // Records keep their insertion order: the index is the position in `influence`.
+      local.tree->for_each_record([&](uint32_t id) {
+        global_->insert(local.tree->record(id), local.influence[id], counters);
+      });
+      merged_ += local.tree->records_reserved();
+      local.tree.reset();
+      local.influence.clear();
+    }
+    merge_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  const Octree& global() const override { return *global_; }
+  CacheStats stats() const override {
+    CacheStats s;
+    s.records = global_->records_reserved();
+    s.records_inserted = merged_;
+    s.records_lost = lost_records(*global_);
+    s.cache_bytes = global_->bytes();
+    s.merge_s = merge_seconds_;
+    for (const Local& local : locals_) {
+      s.records_inserted += local.tree ? local.tree->records_reserved() : 0;
+      s.records += local.tree ? local.tree->records_reserved() : 0;
+      s.records_lost += local.tree ? lost_records(*local.tree) : 0;
+      s.cache_bytes += local.peak_bytes();
+      s.records_per_thread.push_back(local.records_total);
+    }
+    return s;
+  }
+
+ private:
+  struct Local {
+    explicit Local(const CacheConfig&) {}
+    std::unique_ptr<Octree> tree;
+    std::vector<float> influence;
+    uint64_t records_total = 0;
+    OctreeCounters counters;
+    size_t peak_bytes() const { return tree ? tree->bytes() : 0; }
+  };
+
+  CacheConfig config_;
+  std::unique_ptr<Octree> global_;
+  tbb::enumerable_thread_specific<Local> locals_;
+  uint64_t merged_ = 0;
+  double merge_seconds_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<IrradianceCache> make_lw_cache(const CacheConfig& c) { return std::make_unique<LwCache>(c); }
+
+}  // namespace icr

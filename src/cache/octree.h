@@ -1,0 +1,205 @@
+/*
+ * octree.h: the irradiance-cache octree that every access variant shares.
+ *
+ * Records live in a structure-of-arrays pool cut into fixed-size blocks; octree nodes live in a
+ * second block pool (centre, half size, eight atomic child indices, an append-only list of
+ * record indices in geometrically growing chunks). Both pools grow by installing a block with
+ * one CAS in a fixed directory, so growing never moves anything a reader holds.
+ *
+ * Wait-free protocol (no loop retries, a bounded number of atomic steps per level):
+ *  - slot: fetch_add on a counter (XADD);
+ *  - child attachment: CAS on the parent's child index; a loser descends into the winner's
+ *    child and inserts there, so no computed record is ever lost;
+ *  - publication: a record's fields are plain stores, then a release store of its index into
+ *    its node's list; readers acquire-load the index and skip slots still holding 0.
+ * The memory cap (max_bytes) bounds both directories; exceeding it throws CacheFull.
+ *
+ * A record with influence radius r (= a * R_i) goes into the deepest node containing its
+ * position whose half size is at least r, so its sphere of influence lies inside the node's
+ * cube grown by its half size; lookups visit only nodes whose grown cube contains the point.
+ */
+#pragma once
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+
+#include "cache/record.h"
+#include "cache/weights.h"
+
+namespace icr {
+
+struct CacheFull : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// A fixed directory of lazily installed blocks; slot i lives in block i / Block::kSize.
+template <class Block>
+class BlockPool {
+ public:
+  explicit BlockPool(size_t max_blocks) : max_blocks_(max_blocks), blocks_(new std::atomic<Block*>[max_blocks]) {
+    for (size_t i = 0; i < max_blocks_; ++i) blocks_[i].store(nullptr, std::memory_order_relaxed);  // before sharing
+  }
+  ~BlockPool() {
+    for (size_t i = 0; i < max_blocks_; ++i) delete blocks_[i].load(std::memory_order_relaxed);  // after all threads joined
+  }
+  BlockPool(const BlockPool&) = delete;
+  BlockPool& operator=(const BlockPool&) = delete;
+
+  // Reserves a fresh slot (XADD) and makes sure its block exists.
+  uint32_t allocate() {
+    // relaxed: uniqueness of the slot needs only atomicity; contents are published elsewhere.
+    const uint64_t slot = next_.fetch_add(1, std::memory_order_relaxed);
+    if (slot / Block::kSize >= max_blocks_) throw CacheFull("irradiance cache memory cap reached");
+    install(size_t(slot / Block::kSize));
+    return uint32_t(slot);
+  }
+  Block& block_of(uint32_t slot) const {
+    // acquire: pairs with the release in install(), so the block's zeroed contents are visible.
+    return *blocks_[slot / Block::kSize].load(std::memory_order_acquire);
+  }
+  uint64_t reserved() const {
+    // relaxed: a statistic; callers that need a consistent view read after joining threads.
+    return std::min<uint64_t>(next_.load(std::memory_order_relaxed), max_blocks_ * Block::kSize);
+  }
+  size_t bytes() const {
+    size_t n = 0;
+    for (size_t i = 0; i < max_blocks_; ++i)
+      if (blocks_[i].load(std::memory_order_acquire)) n += sizeof(Block);  // acquire: see installed blocks
+    return n + max_blocks_ * sizeof(std::atomic<Block*>);
+  }
+
+ private:
+  void install(size_t index) {
+    // acquire: if another thread installed the block, see its construction.
+    if (blocks_[index].load(std::memory_order_acquire)) return;
+    auto* fresh = new Block();
+    Block* expected = nullptr;
+    // acq_rel: release publishes our zeroed block; acquire on failure sees the winner's.
+    if (!blocks_[index].compare_exchange_strong(expected, fresh, std::memory_order_acq_rel, std::memory_order_acquire))
+      delete fresh;  // the winner's block serves
+  }
+
+  std::atomic<uint64_t> next_{0};
+  size_t max_blocks_;
+  std::unique_ptr<std::atomic<Block*>[]> blocks_;
+};
+
+// Records, structure of arrays: the fields a lookup tests first sit in their own arrays.
+struct RecordBlock {
+  static constexpr size_t kSize = 2048;
+  Vec3 position[kSize];
+  Vec3 normal[kSize];
+  float radius[kSize];
+  uint32_t level[kSize];
+  Vec3 irradiance[kSize];
+  Vec3 rot_grad[kSize][3];
+  Vec3 trans_grad[kSize][3];
+  uint32_t checksum[kSize];
+};
+
+struct NodeBlock {
+  static constexpr size_t kSize = 1024;
+  static constexpr int kChunks = 24;          // chunk k holds kFirstChunk << k record indices
+  static constexpr uint32_t kFirstChunk = 4;
+  Vec3 center[kSize];
+  float half[kSize];
+  std::atomic<uint32_t> child[kSize][8];      // node index + 1; 0 = none
+  std::atomic<uint32_t> count[kSize];         // record slots reserved in this node
+  std::atomic<std::atomic<uint32_t>*> chunk[kSize][kChunks];
+  ~NodeBlock();
+};
+
+struct OctreeCounters {
+  uint64_t cas_races = 0;  // child attachments lost to another thread (record still inserted)
+};
+
+class Octree {
+ public:
+  // bounds: the region records may occupy (the scene's bounds); max_bytes: the memory cap.
+  Octree(Vec3 lo, Vec3 hi, size_t max_bytes);
+
+  // Stores a record whose influence radius is `influence` (world units). Wait-free.
+  // Returns the record's index. Throws CacheFull at the memory cap.
+  uint32_t insert(const Record& record, float influence, OctreeCounters& counters);
+
+  // Gradient-corrected weighted average of the valid records at (x, n) of the given bounce
+  // level. Returns false when no record is valid (a cache miss).
+  bool interpolate(Vec3 x, Vec3 n, uint32_t level, float accuracy, Vec3& irradiance) const;
+
+  // Calls f(index) for every published record (for merges, saving and checks).
+  template <class F>
+  void for_each_record(F&& f) const;
+
+  Record record(uint32_t index) const;
+  uint32_t stored_checksum(uint32_t index) const { return records_.block_of(index).checksum[index % RecordBlock::kSize]; }
+  uint64_t records_reserved() const { return records_.reserved(); }
+  uint64_t records_reachable() const;  // published indices in nodes: equals records_reserved() when none is lost
+  size_t bytes() const;
+  Vec3 lo() const { return root_center_ - Vec3(root_half_); }
+  Vec3 hi() const { return root_center_ + Vec3(root_half_); }
+
+ private:
+  uint32_t new_node(Vec3 center, float half);
+  void append(uint32_t node, uint32_t record_index);
+  template <class F>
+  void for_each_slot(uint32_t node, F&& f) const;
+  Vec3 node_center(uint32_t n) const { return nodes_.block_of(n).center[n % NodeBlock::kSize]; }
+  float node_half(uint32_t n) const { return nodes_.block_of(n).half[n % NodeBlock::kSize]; }
+
+  BlockPool<RecordBlock> records_;
+  BlockPool<NodeBlock> nodes_;
+  std::atomic<size_t> chunk_bytes_{0};
+  Vec3 root_center_;
+  float root_half_ = 1;
+  uint32_t root_ = 0;
+};
+
+// Chunk k of a node's list covers slots [kFirst * (2^k - 1), kFirst * (2^(k+1) - 1)).
+inline void chunk_of_slot(uint32_t slot, int& chunk, uint32_t& offset) {
+  const uint32_t scaled = slot / NodeBlock::kFirstChunk + 1;
+  chunk = 31 - __builtin_clz(scaled);
+  offset = slot - NodeBlock::kFirstChunk * ((1u << chunk) - 1);
+}
+
+template <class F>
+void Octree::for_each_slot(uint32_t node, F&& f) const {
+  const NodeBlock& b = nodes_.block_of(node);
+  const size_t i = node % NodeBlock::kSize;
+  // relaxed: slots beyond what is published read as 0 below and are skipped anyway.
+  const uint32_t count = b.count[i].load(std::memory_order_relaxed);
+  for (uint32_t base = 0, k = 0; base < count && k < uint32_t(NodeBlock::kChunks); ++k) {
+    const uint32_t size = NodeBlock::kFirstChunk << k;
+    // acquire: pairs with the chunk's installing CAS, so its zeroed slots are visible.
+    const std::atomic<uint32_t>* chunk = b.chunk[i][k].load(std::memory_order_acquire);
+    if (chunk) {
+      const uint32_t end = std::min(size, count - base);
+      for (uint32_t s = 0; s < end; ++s) {
+        // acquire: pairs with append()'s release, so the record's fields are fully written.
+        const uint32_t id = chunk[s].load(std::memory_order_acquire);
+        if (id) f(id - 1);  // 0: reserved, not yet written
+      }
+    }
+    base += size;
+  }
+}
+
+template <class F>
+void Octree::for_each_record(F&& f) const {
+  uint32_t stack[8 * 64];
+  int top = 0;
+  stack[top++] = root_;
+  while (top > 0) {
+    const uint32_t node = stack[--top];
+    for_each_slot(node, f);
+    const NodeBlock& b = nodes_.block_of(node);
+    for (int c = 0; c < 8; ++c) {
+      // acquire: pairs with the attaching CAS, so the child's centre and size are visible.
+      const uint32_t child = b.child[node % NodeBlock::kSize][c].load(std::memory_order_acquire);
+      if (child && top < int(sizeof stack / sizeof stack[0])) stack[top++] = child - 1;
+    }
+  }
+}
+
+}  // namespace icr

@@ -1,0 +1,38 @@
+/*
+ * weights.h: Ward's (1988) record weight and validity, and the gradient-corrected estimate
+ * (Ward & Heckbert 1992). Pure functions shared by every cache variant.
+ *
+ * Error of record i at point x with normal n:  e = |x - x_i| / R_i + sqrt(1 - n . n_i).
+ * The record is valid when e < a (accuracy). Its weight 1/e - 1/a falls continuously to 0 at
+ * the validity boundary, so interpolation has no seams where a record's influence ends.
+ */
+#pragma once
+#include "cache/record.h"
+
+namespace icr {
+
+inline float ward_error(Vec3 x, Vec3 n, Vec3 xi, Vec3 ni, float radius) {
+  const float cos_term = std::max(0.0f, 1.0f - dot(n, ni));
+  return length(x - xi) / radius + std::sqrt(cos_term);
+}
+
+// A record in front of x (it would leak light around a corner). Ward's test on
+// d = (x - x_i) . (n + n_i) / 2, with a small tolerance relative to the record's radius.
+inline bool record_in_front(Vec3 x, Vec3 n, Vec3 xi, Vec3 ni, float radius) {
+  return dot(x - xi, (n + ni) * 0.5f) < -0.05f * radius;
+}
+
+inline float record_weight(float error, float accuracy) {
+  return error < accuracy ? 1.0f / std::max(error, 1e-6f) - 1.0f / accuracy : 0.0f;
+}
+
+// E_i + (n_i x n) . grad_r + (x - x_i) . grad_t, per channel.
+inline Vec3 extrapolate(Vec3 x, Vec3 n, Vec3 xi, Vec3 ni, Vec3 irradiance, const Vec3 rot[3], const Vec3 trans[3]) {
+  const Vec3 rotation = cross(ni, n);
+  const Vec3 offset = x - xi;
+  return {irradiance.x + dot(rotation, rot[0]) + dot(offset, trans[0]),
+          irradiance.y + dot(rotation, rot[1]) + dot(offset, trans[1]),
+          irradiance.z + dot(rotation, rot[2]) + dot(offset, trans[2])};
+}
+
+}  // namespace icr

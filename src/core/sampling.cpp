@@ -1,0 +1,43 @@
+/*
+ * sampling.cpp: see sampling.h.
+ */
+#include "core/sampling.h"
+#include "core/rng.h"
+
+namespace icr {
+
+Vec3 cosine_hemisphere(float u, float v) {
+  const float sin_theta = std::sqrt(u);
+  const float cos_theta = std::sqrt(std::max(0.0f, 1.0f - u));
+  const float phi = 2.0f * kPi * v;
+  return {sin_theta * std::cos(phi), sin_theta * std::sin(phi), cos_theta};
+}
+
+void uniform_triangle(float u, float v, float& b0, float& b1) {
+  if (v > u) {
+    b0 = u / 2;
+    b1 = v - b0;
+  } else {
+    b1 = v / 2;
+    b0 = u - b1;
+  }
+}
+
+Vec3 uniform_cone(float u, float v, float cos_max) {
+  const float cos_theta = 1.0f - u * (1.0f - cos_max);
+  const float sin_theta = std::sqrt(std::max(0.0f, 1.0f - cos_theta * cos_theta));
+  const float phi = 2.0f * kPi * v;
+  return {sin_theta * std::cos(phi), sin_theta * std::sin(phi), cos_theta};
+}
+
+void stratum_2d(int i, int n, uint32_t scramble, int& sx, int& sy) {
+  // A bijective scramble of [0, n*n): xor-free affine permutation with an odd multiplier
+  // coprime to n*n is not guaranteed, so permute rows and columns independently instead.
+  const int row = i / n, col = i % n;
+  const uint32_t shift_x = hash_u32(scramble) % uint32_t(n);
+  const uint32_t shift_y = hash_u32(scramble ^ 0x5bd1e995u) % uint32_t(n);
+  sx = int((uint32_t(col) + shift_x + uint32_t(row)) % uint32_t(n));  // Latin-square offset per row
+  sy = int((uint32_t(row) + shift_y) % uint32_t(n));
+}
+
+}  // namespace icr

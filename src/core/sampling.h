@@ -1,0 +1,26 @@
+/*
+ * sampling.h: stratified and cosine-weighted hemisphere sampling, uniform triangle and cone
+ * sampling. Pure functions over unit-square samples.
+ */
+#pragma once
+#include <cstdint>
+
+#include "core/math.h"
+
+namespace icr {
+
+// Cosine-weighted direction in the local frame (z up) from a unit-square sample (u, v):
+// sin^2(theta) = u, phi = 2 pi v. pdf = cos(theta) / pi.
+Vec3 cosine_hemisphere(float u, float v);
+
+// Uniform point on a triangle with barycentrics (b0, b1) from (u, v) (Heitz 2019 low-distortion map).
+void uniform_triangle(float u, float v, float& b0, float& b1);
+
+// Uniform direction in a cone of half-angle with cosine cos_max around +z.
+Vec3 uniform_cone(float u, float v, float cos_max);
+
+// Stratum (sx, sy) of an n x n grid for sample index i of a pixel, scrambled per pixel so that
+// neighbouring pixels do not share stratum order.
+void stratum_2d(int i, int n, uint32_t scramble, int& sx, int& sy);
+
+}  // namespace icr

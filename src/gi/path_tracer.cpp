@@ -1,0 +1,32 @@
+/*
+ * path_tracer.cpp: see path_tracer.h.
+ */
+#include "gi/path_tracer.h"
+
+#include "core/sampling.h"
+
+namespace icr {
+
+Vec3 path_indirect_irradiance(const ShadingContext& ctx, const SurfacePoint& start, int bounces, Rng& rng,
+                              RayCounts& counts) {
+  // E = pi * L(w) under cosine sampling; L at each vertex = kd / pi * (E_direct + E_indirect).
+  Vec3 throughput(kPi);  // pi from the cosine pdf of the first direction
+  Vec3 result(0);
+  SurfacePoint sp = start;
+  for (int bounce = 0; bounce < bounces; ++bounce) {
+    const Vec3 dir = Frame(sp.ns).to_world(cosine_hemisphere(rng.uniform(), rng.uniform()));
+    if (dot(dir, sp.ng) <= 0) break;
+    Hit hit;
+    if (!ctx.accel.intersect(ctx.accel.offset_origin(sp.p, sp.ng, dir), dir, 1e30f, hit, RayKind::path, counts)) break;
+    const SurfacePoint h = make_surface(ctx.scene, hit, dir);
+    if (max_component(h.albedo) <= 0) break;
+    const LightSample ls{rng.uniform(), rng.uniform(), rng.uniform()};
+    const Vec3 reflect = h.albedo * (1.0f / kPi);
+    result += throughput * reflect * ctx.lights.irradiance(h.p, h.ns, h.ng, ls, counts);
+    throughput = throughput * reflect * kPi;  // next direction cosine-sampled: L cos / pdf = pi L
+    sp = h;
+  }
+  return result;
+}
+
+}  // namespace icr

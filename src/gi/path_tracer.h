@@ -1,0 +1,17 @@
+/*
+ * path_tracer.h: the brute-force reference for --gi path. It estimates exactly the transport
+ * the cache approximates: indirect diffuse irradiance with `bounces` bounces, next-event
+ * estimation at every vertex, emission and sky counted only through direct lighting.
+ */
+#pragma once
+#include "accel/surface.h"
+#include "core/rng.h"
+#include "gi/context.h"
+
+namespace icr {
+
+// One-sample estimate of the indirect irradiance at `sp` with `bounces` diffuse bounces.
+Vec3 path_indirect_irradiance(const ShadingContext& ctx, const SurfacePoint& sp, int bounces, Rng& rng,
+                              RayCounts& counts);
+
+}  // namespace icr

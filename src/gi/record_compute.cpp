@@ -1,0 +1,113 @@
+/*
+ * record_compute.cpp: see record_compute.h.
+ */
+#include "gi/record_compute.h"
+
+#include <cstring>
+#include <limits>
+
+#include "accel/surface.h"
+#include "core/rng.h"
+#include "core/sampling.h"
+
+namespace icr {
+
+HemisphereLayout hemisphere_layout(int rays) {
+  HemisphereLayout l;
+  l.theta = std::max(2, int(std::lround(std::sqrt(double(rays) / kPi))));
+  l.phi = std::max(3, int(std::lround(double(rays) / l.theta)));
+  return l;
+}
+
+uint32_t record_seed(Vec3 p, uint32_t level) {
+  uint32_t bits[3];
+  std::memcpy(bits, &p, sizeof bits);
+  return hash_combine(hash_combine(hash_combine(bits[0], bits[1]), bits[2]), level);
+}
+
+void gather_hemisphere_rows(const ShadingContext& ctx, const SurfacePoint& sp, uint32_t level, int row_begin,
+                            int row_end, const DeeperIndirect* deeper, HemisphereSamples& out, RayCounts& counts) {
+  const int M = out.layout.theta, N = out.layout.phi;
+  const Frame frame(sp.ns);
+  const uint32_t seed = record_seed(sp.p, level);
+  for (int j = row_begin; j < row_end; ++j) {
+    Rng rng(seed, uint32_t(j), 0x4e4d);  // one stream per row: rows may run on different threads
+    for (int k = 0; k < N; ++k) {
+      const size_t s = size_t(j) * size_t(N) + size_t(k);
+      const float u = (float(j) + rng.uniform()) / float(M);
+      const float v = (float(k) + rng.uniform()) / float(N);
+      out.sin2[s] = u;
+      out.phi[s] = 2 * kPi * v;
+      out.radiance[s] = Vec3(0);
+      out.distance[s] = std::numeric_limits<float>::infinity();
+      const Vec3 dir = frame.to_world(cosine_hemisphere(u, v));
+      if (dot(dir, sp.ng) <= 0) continue;  // below the geometric surface: treat as blocked, no light
+      Hit hit;
+      if (!ctx.accel.intersect(ctx.accel.offset_origin(sp.p, sp.ng, dir), dir, 1e30f, hit, RayKind::hemisphere, counts))
+        continue;
+      out.distance[s] = hit.t;
+      const SurfacePoint h = make_surface(ctx.scene, hit, dir);
+      if (max_component(h.albedo) <= 0) continue;
+      const LightSample ls{rng.uniform(), rng.uniform(), rng.uniform()};
+      Vec3 e = ctx.lights.irradiance(h.p, h.ns, h.ng, ls, counts);
+      if (deeper) e += (*deeper)(h, level + 1);
+      out.radiance[s] = h.albedo * e * (1.0f / kPi);
+    }
+  }
+}
+
+Record record_from_samples(const HemisphereSamples& s, const Frame& frame, Vec3 position) {
+  const int M = s.layout.theta, N = s.layout.phi;
+  auto at = [N](int j, int k) { return size_t(j) * size_t(N) + size_t((k + N) % N); };
+  Vec3 sum(0);
+  double inverse_distance_sum = 0;
+  Vec3 rot_local[3] = {Vec3(0), Vec3(0), Vec3(0)};
+  Vec3 trans_local[3] = {Vec3(0), Vec3(0), Vec3(0)};
+  for (int k = 0; k < N; ++k) {
+    const float phi_k = 2 * kPi * (float(k) + 0.5f) / float(N);   // stratum centre
+    const float phi_km = 2 * kPi * float(k) / float(N);           // stratum's lower boundary
+    const Vec3 u_k(std::cos(phi_k), std::sin(phi_k), 0);
+    const Vec3 v_k(-std::sin(phi_k), std::cos(phi_k), 0);
+    const Vec3 v_km(-std::sin(phi_km), std::cos(phi_km), 0);
+    Vec3 rot_sum(0), radial(0), azimuthal(0);
+    Vec3 rot_c[3], radial_c[3], azimuthal_c[3];
+    for (int c = 0; c < 3; ++c) rot_c[c] = radial_c[c] = azimuthal_c[c] = Vec3(0);
+    for (int j = 0; j < M; ++j) {
+      const size_t i = at(j, k);
+      const Vec3 L = s.radiance[i];
+      sum += L;
+      if (std::isfinite(s.distance[i]) && s.distance[i] > 0) inverse_distance_sum += 1.0 / s.distance[i];
+      const float sin2 = s.sin2[i];
+      const float tan_theta = std::sqrt(sin2 / std::max(1e-6f, 1 - sin2));
+      // Rotational: d(n . w)/d(angle) over cos(theta) is tan(theta) along the rotation axis.
+      rot_sum += L * tan_theta;
+      // Translational, radial term: between strata rows j-1 and j (boundary theta_j-).
+      if (j > 0) {
+        const float sin_m = std::sqrt(float(j) / float(M));
+        const float cos2_m = 1 - float(j) / float(M);
+        const float r = std::min(s.distance[i], s.distance[at(j - 1, k)]);
+        if (std::isfinite(r) && r > 0) radial += (L - s.radiance[at(j - 1, k)]) * (sin_m * cos2_m / r);
+      }
+      // Translational, azimuthal term: between columns k-1 and k (boundary phi_k-).
+      const float sin_p = std::sqrt(float(j + 1) / float(M)), sin_m = std::sqrt(float(j) / float(M));
+      const float r = std::min(s.distance[i], s.distance[at(j, k - 1)]);
+      if (std::isfinite(r) && r > 0) azimuthal += (L - s.radiance[at(j, k - 1)]) * ((sin_p - sin_m) / r);
+    }
+    for (int c = 0; c < 3; ++c) {
+      rot_local[c] += v_k * rot_sum[c];
+      trans_local[c] += u_k * (radial[c] * 2 * kPi / float(N)) + v_km * azimuthal[c];
+    }
+  }
+  Record r;
+  r.position = position;
+  r.normal = frame.n;
+  r.irradiance = sum * (kPi / float(M * N));
+  r.radius = inverse_distance_sum > 0 ? float(double(M * N) / inverse_distance_sum) : 1e30f;
+  for (int c = 0; c < 3; ++c) {
+    r.rot_grad[c] = frame.to_world(rot_local[c] * (kPi / float(M * N)));
+    r.trans_grad[c] = frame.to_world(trans_local[c]);
+  }
+  return r;
+}
+
+}  // namespace icr

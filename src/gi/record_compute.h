@@ -1,0 +1,51 @@
+/*
+ * record_compute.h: computing one irradiance record by stratified cosine-weighted hemisphere
+ * sampling (M x N strata, M ~ sqrt(rays / pi), N ~ pi M as in Ward 1988).
+ *
+ * Each hemisphere ray that hits a surface brings back the radiance that surface reflects:
+ * kd / pi * (direct irradiance + with more bounces, its own indirect irradiance from the
+ * cache one level deeper). Emission and the sky seen by hemisphere rays are not counted:
+ * the camera hit's direct lighting already holds them.
+ *
+ * From the same samples: the harmonic-mean distance R and the rotational and translational
+ * irradiance gradients (Ward & Heckbert 1992, cosine-weighted form).
+ */
+#pragma once
+#include <functional>
+#include <vector>
+
+#include "accel/surface.h"
+
+#include "cache/record.h"
+#include "gi/context.h"
+
+namespace icr {
+
+// Indirect irradiance at a secondary hit, one bounce level deeper (from the cache).
+using DeeperIndirect = std::function<Vec3(const SurfacePoint&, uint32_t level)>;
+
+struct HemisphereLayout {
+  int theta = 0, phi = 0;  // M, N
+};
+HemisphereLayout hemisphere_layout(int rays);
+
+// Radiance gathered per stratum, with hit distances; the input to the record formulas.
+struct HemisphereSamples {
+  HemisphereLayout layout;
+  std::vector<Vec3> radiance;   // [j * N + k]
+  std::vector<float> distance;  // [j * N + k], +inf for a miss
+  std::vector<float> sin2;      // sampled sin^2(theta) per stratum (its cosine-weighted coordinate)
+  std::vector<float> phi;       // sampled azimuth per stratum
+};
+
+// The record formulas on gathered samples (pure; unit-tested). `frame` is the record's frame.
+Record record_from_samples(const HemisphereSamples& s, const Frame& frame, Vec3 position);
+
+// Traces the hemisphere rays for strata rows [row_begin, row_end) into `out`.
+void gather_hemisphere_rows(const ShadingContext& ctx, const SurfacePoint& sp, uint32_t level, int row_begin,
+                            int row_end, const DeeperIndirect* deeper, HemisphereSamples& out, RayCounts& counts);
+
+// Deterministic seed for a record at this point (independent of thread and order).
+uint32_t record_seed(Vec3 p, uint32_t level);
+
+}  // namespace icr

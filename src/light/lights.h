@@ -1,0 +1,59 @@
+/*
+ * lights.h: direct lighting from the scene's emitters.
+ * - Area lights: every triangle with emission Ke (from the MTL or a quad light), one-sided,
+ *   sampled by area with a power-proportional choice of triangle and a shadow ray.
+ * - Sun: a distant disc of given angular radius and radiance, sampled uniformly in its cone.
+ * - Sky: constant radiance over the whole sphere of directions, cosine-sampled.
+ * All estimators return irradiance E (RGB) at a point; outgoing diffuse radiance is kd/pi * E.
+ */
+#pragma once
+#include <vector>
+
+#include "accel/accel.h"
+#include "core/math.h"
+#include "scene/scene.h"
+
+namespace icr {
+
+// Three unit-interval numbers for one light sample: (u, v) stratified over the unit square,
+// `pick` chooses an emitter triangle.
+struct LightSample {
+  float u, v, pick;
+};
+
+class Lights {
+ public:
+  Lights(const Scene& scene, const Accel& accel);
+
+  // Direct irradiance at p on the side of unit normal n; `ng` is the geometric normal on the
+  // same side (for ray offsets).
+  Vec3 irradiance(Vec3 p, Vec3 n, Vec3 ng, const LightSample& s, RayCounts& counts) const;
+
+  bool empty() const { return emitters_.empty() && !sun_.enabled && sky_.x <= 0 && sky_.y <= 0 && sky_.z <= 0; }
+  size_t emitter_triangles() const { return emitters_.size(); }
+  size_t light_count() const;  // quad lights + emissive mesh groups + sun + sky, for --stats
+  Vec3 sky() const { return sky_; }
+  // Emitted radiance seen from direction `toward_viewer` off triangle `tri` (one-sided).
+  Vec3 emitted(uint32_t tri, Vec3 toward_viewer) const;
+
+ private:
+  Vec3 area_irradiance(Vec3 p, Vec3 n, Vec3 ng, const LightSample& s, RayCounts& counts) const;
+  Vec3 sun_irradiance(Vec3 p, Vec3 n, Vec3 ng, const LightSample& s, RayCounts& counts) const;
+  Vec3 sky_irradiance(Vec3 p, Vec3 n, Vec3 ng, const LightSample& s, RayCounts& counts) const;
+
+  struct Emitter {
+    uint32_t tri;
+    float area;
+  };
+  const Scene& scene_;
+  const Accel& accel_;
+  std::vector<Emitter> emitters_;
+  std::vector<float> cdf_;    // cumulative power share, last entry 1
+  std::vector<float> pmf_;    // power share of each emitter
+  SunDesc sun_;
+  Frame sun_frame_{Vec3(0, 1, 0)};
+  float sun_cos_max_ = 1, sun_solid_angle_ = 0;
+  Vec3 sky_;
+};
+
+}  // namespace icr

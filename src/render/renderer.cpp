@@ -1,0 +1,85 @@
+/*
+ * renderer.cpp: see renderer.h.
+ */
+#include "render/renderer.h"
+
+#include <chrono>
+
+#include <tbb/enumerable_thread_specific.h>
+
+#include "render/progress.h"
+#include "tasks/task_graph.h"
+
+namespace icr {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+constexpr int kOvertureStride = 4;
+
+}  // namespace
+
+Renderer::Renderer(const Scene& scene, const RenderOptions& options) : scene_(scene), options_(options) {
+  const auto start = std::chrono::steady_clock::now();
+  accel_ = std::make_unique<Accel>(scene);
+  accel_seconds_ = seconds_since(start);
+  lights_ = std::make_unique<Lights>(scene, *accel_);
+  camera_ = std::make_unique<Camera>(scene.desc.camera);
+  if (scene.desc.render.gi == GiMode::ic) {
+    CacheConfig config;
+    const Vec3 pad = scene.bounds.extent() * 0.01f + Vec3(1e-4f);
+    config.lo = scene.bounds.lo - pad;
+    config.hi = scene.bounds.hi + pad;
+    config.accuracy = scene.desc.render.accuracy;
+    config.max_bytes = options.cache_max_bytes;
+    config.threads = options.threads;
+    cache_ = make_cache(options.cache, config);
+  }
+}
+
+Renderer::~Renderer() = default;
+
+Film Renderer::render_frame(RenderStats& stats) {
+  const RenderSettings& settings = scene_.desc.render;
+  Film film(camera_->width(), camera_->height());
+  tbb::enumerable_thread_specific<ThreadStats> thread_stats;
+  Progress progress(options_.progress, "render");
+  FrameContext frame{ShadingContext{scene_, *accel_, *lights_, *camera_, settings}, cache_.get(), &film, 1,
+                     options_.tile, &thread_stats, &progress};
+
+  double overture_seconds = 0;
+  if (cache_ && settings.overture && settings.bounces > 0) {
+    const auto start = std::chrono::steady_clock::now();
+    FrameContext overture = frame;
+    overture.film = nullptr;
+    overture.stride = kOvertureStride;
+    overture.progress = nullptr;
+    run_pass(overture);
+    overture_seconds = seconds_since(start);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  run_pass(frame);
+  if (cache_) cache_->end_frame();
+  stats.overture_s += overture_seconds;
+  stats.render_s += seconds_since(start) + overture_seconds;
+
+  for (const ThreadStats& t : thread_stats) stats.totals += t;
+  stats.accel_s = accel_seconds_;
+  stats.threads = options_.threads;
+  stats.has_cache = cache_ != nullptr;
+  stats.variant = cache_ ? variant_name(cache_->variant()) : "none";
+  if (cache_) stats.cache = cache_->stats();
+  stats.triangles = scene_.triangle_count();
+  stats.materials = scene_.mesh_material_count;
+  stats.lights = lights_->light_count();
+  stats.emitter_triangles = lights_->emitter_triangles();
+  stats.degenerate_skipped = scene_.report.degenerate_skipped;
+  stats.width = camera_->width();
+  stats.height = camera_->height();
+  stats.spp = settings.gi == GiMode::path ? settings.path_spp : settings.spp;
+  return film;
+}
+
+}  // namespace icr

@@ -1,0 +1,50 @@
+/*
+ * renderer.h: one still frame from a loaded scene: builds Embree, the lights and the cache,
+ * runs the overture (optional) and the final pass inside a task_arena of the requested size,
+ * and gathers statistics.
+ *
+ * Options: threads (>= 1, may exceed the cores), the cache variant, the tile size, the cache
+ * memory cap, progress display.
+ */
+#pragma once
+#include <memory>
+
+#include "cache/cache.h"
+#include "gi/context.h"
+#include "render/film.h"
+#include "render/stats.h"
+#include "scene/scene.h"
+
+namespace icr {
+
+struct RenderOptions {
+  int threads = 1;
+  CacheVariant cache = CacheVariant::wf;
+  int tile = 16;
+  size_t cache_max_bytes = size_t(4) << 30;
+  bool progress = false;
+};
+
+class Renderer {
+ public:
+  Renderer(const Scene& scene, const RenderOptions& options);
+  ~Renderer();
+  // Renders one frame; the cache lives on between calls (animation, re-render over a full cache).
+  Film render_frame(RenderStats& stats);
+  IrradianceCache* cache() { return cache_.get(); }
+  const Accel& accel() const { return *accel_; }
+  const Lights& lights() const { return *lights_; }
+  const Camera& camera() const { return *camera_; }
+  double accel_build_seconds() const { return accel_seconds_; }
+
+ private:
+  const Scene& scene_;
+  RenderOptions options_;
+  std::unique_ptr<Accel> accel_;
+  std::unique_ptr<Lights> lights_;
+  std::unique_ptr<Camera> camera_;
+  std::unique_ptr<IrradianceCache> cache_;
+  double accel_seconds_ = 0;
+};
+
+}  // namespace icr

@@ -1,0 +1,64 @@
+/*
+ * stats.cpp: see stats.h.
+ */
+#include "render/stats.h"
+
+#include <unistd.h>
+
+#include <fstream>
+
+#include "scene/error.h"
+
+namespace icr {
+
+nlohmann::json stats_to_json(const RenderStats& s) {
+  using nlohmann::json;
+  const auto& r = s.totals.rays.by_kind;
+  const uint64_t total_rays = r[0] + r[1] + r[2] + r[3];
+  json j;
+  j["variant"] = s.variant;
+  j["threads"] = s.threads;
+  j["image"] = {{"width", s.width}, {"height", s.height}, {"spp", s.spp}};
+  j["render_s"] = s.render_s;
+  j["phases"] = {{"load_s", s.load_s}, {"accel_s", s.accel_s}, {"overture_s", s.overture_s},
+                 {"render_s", s.render_s}, {"write_s", s.write_s}};
+  j["rays"] = {{"primary", r[int(RayKind::primary)]}, {"shadow", r[int(RayKind::shadow)]},
+               {"hemisphere", r[int(RayKind::hemisphere)]}, {"path", r[int(RayKind::path)]}, {"total", total_rays}};
+  j["scene"] = {{"triangles", s.triangles}, {"materials", s.materials}, {"lights", s.lights},
+                {"emitter_triangles", s.emitter_triangles}, {"degenerate_skipped", s.degenerate_skipped}};
+  j["lookups"] = s.totals.lookups;
+  j["records"] = s.has_cache ? s.cache.records : 0;
+  j["records_lost"] = s.has_cache ? s.cache.records_lost : 0;
+  j["cache_bytes"] = s.has_cache ? s.cache.cache_bytes : 0;
+  j["cache"] = {{"records_created", s.totals.records_created},
+                {"lookups", s.totals.lookups},
+                {"interpolated", s.totals.interpolated},
+                {"hemisphere_rays", r[int(RayKind::hemisphere)]},
+                {"record_s", s.totals.record_seconds},
+                {"interpolate_s", s.totals.interpolate_seconds}};
+  if (s.has_cache) {
+    if (s.variant == "lck") j["lock_wait_s"] = s.cache.lock_wait_s;
+    if (s.variant == "lw") {
+      j["merge_s"] = s.cache.merge_s;
+      j["records_per_thread"] = s.cache.records_per_thread;
+    }
+    if (s.variant == "wf") j["cas_races"] = s.cache.cas_races;
+  }
+  return j;
+}
+
+void write_stats(const std::filesystem::path& path, const nlohmann::json& stats) {
+  const auto dir = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
+  const auto tmp = dir / ("." + path.filename().string() + ".tmp-" + std::to_string(getpid()));
+  {
+    std::ofstream out(tmp);
+    if (!out) fail("--stats " + path.string() + ": cannot write");
+    out << stats.dump(2) << "\n";
+    if (!out) fail("--stats " + path.string() + ": cannot write");
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) fail("--stats " + path.string() + ": cannot rename into place");
+}
+
+}  // namespace icr

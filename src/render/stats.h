@@ -1,0 +1,30 @@
+/*
+ * stats.h: what --stats FILE.json reports: time per phase, rays by kind, scene size, cache
+ * counters and the cache variant's overhead.
+ */
+#pragma once
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "cache/cache.h"
+#include "gi/context.h"
+
+namespace icr {
+
+struct RenderStats {
+  double load_s = 0, accel_s = 0, overture_s = 0, render_s = 0, write_s = 0;
+  ThreadStats totals;          // summed over threads
+  CacheStats cache;
+  bool has_cache = false;
+  std::string variant;
+  int threads = 1;
+  size_t triangles = 0, materials = 0, lights = 0, emitter_triangles = 0, degenerate_skipped = 0;
+  int width = 0, height = 0, spp = 0;
+};
+
+nlohmann::json stats_to_json(const RenderStats& stats);
+void write_stats(const std::filesystem::path& path, const nlohmann::json& stats);  // temp file + rename
+
+}  // namespace icr

@@ -1,0 +1,28 @@
+/*
+ * assets.h: the asset search path. A relative path in a scene file resolves against the scene
+ * file's folder first, then each folder given with --assets, then ICRENDER_ASSETS
+ * (colon-separated), then the defaults ../shared/scenes (from the working directory and from
+ * the source tree).
+ */
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace icr {
+
+class AssetPaths {
+ public:
+  // extra: folders from --assets, searched before the environment and the defaults.
+  explicit AssetPaths(const std::vector<std::string>& extra = {});
+  // The first existing file for `relative`; throws InputError naming `referrer` and every
+  // folder searched when none exists.
+  std::filesystem::path resolve(const std::string& relative, const std::filesystem::path& base_dir,
+                                const std::string& referrer) const;
+  const std::vector<std::filesystem::path>& folders() const { return folders_; }
+
+ private:
+  std::vector<std::filesystem::path> folders_;
+};
+
+}  // namespace icr

@@ -1,0 +1,171 @@
+/*
+ * mesh.cpp: OBJ + MTL through tinyobjloader into the scene's structure of arrays.
+ * Faces are triangulated; faces with indices out of range, non-finite coordinates or a
+ * missing material library are errors; zero-area triangles are skipped and counted.
+ */
+#include <map>
+#include <sstream>
+#include <set>
+
+#include <tiny_obj_loader.h>
+
+#include "scene/error.h"
+#include "scene/scene.h"
+
+namespace icr {
+namespace {
+
+// Turns tinyobjloader's warnings into errors where they mean broken input.
+void check_obj_warnings(const std::string& warnings, const std::string& obj) {
+  std::stringstream lines(warnings);
+  std::string line;
+  while (std::getline(lines, line)) {
+    if (line.find("Material file") != std::string::npos && line.find("not found") != std::string::npos)
+      fail(obj + ": material library not found (" + line + ")");
+    if (line.find("out of bounds") != std::string::npos) fail(obj + ": " + line);
+    if (line.find("not found in .mtl") != std::string::npos) fail(obj + ": " + line);
+  }
+}
+
+void note_unsupported(const tinyobj::material_t& m, std::set<std::string>& terms) {
+  auto nonzero = [](const float* v) { return v[0] != 0 || v[1] != 0 || v[2] != 0; };
+  if (nonzero(m.specular)) terms.insert("Ks");
+  if (nonzero(m.transmittance)) terms.insert("Tf");
+  if (m.dissolve < 1.0f) terms.insert("d");
+  if (!m.specular_texname.empty()) terms.insert("map_Ks");
+  if (!m.bump_texname.empty()) terms.insert("map_bump");
+  if (!m.alpha_texname.empty()) terms.insert("map_d");
+  if (!m.normal_texname.empty()) terms.insert("norm");
+  if (!m.emissive_texname.empty()) terms.insert("map_Ke");
+  if (!m.ambient_texname.empty()) terms.insert("map_Ka");
+}
+
+int load_texture_once(Scene& scene, std::map<std::string, int>& cache, const std::filesystem::path& file,
+                      const std::string& referrer) {
+  const auto key = file.string();
+  if (auto it = cache.find(key); it != cache.end()) return it->second;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) fail(referrer + ": texture not found: " + key);
+  scene.textures.push_back(Texture::load(file, referrer));
+  return cache[key] = int(scene.textures.size() - 1);
+}
+
+bool finite3(const float* v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
+
+}  // namespace
+
+void append_obj(Scene& scene, const MeshDesc& mesh) {
+  const std::string obj = mesh.path.string();
+  tinyobj::ObjReaderConfig config;
+  config.triangulate = true;
+  config.vertex_color = false;
+  config.mtl_search_path = mesh.path.parent_path().string();
+  tinyobj::ObjReader reader;
+  if (!reader.ParseFromFile(obj, config)) {
+    std::string err = reader.Error();
+    while (!err.empty() && (err.back() == '\n' || err.back() == '\r')) err.pop_back();
+    for (auto& c : err) if (c == '\n') c = ' ';
+    fail(obj + ": malformed OBJ: " + (err.empty() ? "cannot be parsed" : err));
+  }
+  check_obj_warnings(reader.Warning(), obj);
+  if (!reader.Error().empty()) {
+    std::string err = reader.Error();
+    for (auto& c : err) if (c == '\n') c = ' ';
+    fail(obj + ": " + err);
+  }
+  const auto& attrib = reader.GetAttrib();
+  const auto& shapes = reader.GetShapes();
+  const auto& obj_materials = reader.GetMaterials();
+
+  const size_t vertex_count = attrib.vertices.size() / 3;
+  for (size_t v = 0; v < vertex_count; ++v)
+    if (!finite3(&attrib.vertices[3 * v])) fail(obj + ": vertex " + std::to_string(v + 1) + " has a non-finite coordinate");
+
+  // Materials: MTL entries first, then one fallback for faces that name none.
+  const uint32_t material_base = uint32_t(scene.materials.size());
+  std::set<std::string> unsupported;
+  std::map<std::string, int> texture_cache;
+  for (const auto& m : obj_materials) {
+    Material mat;
+    mat.name = m.name;
+    mat.kd = {m.diffuse[0], m.diffuse[1], m.diffuse[2]};
+    mat.ke = {m.emission[0], m.emission[1], m.emission[2]};
+    if (!is_finite(mat.kd) || !is_finite(mat.ke) || mat.kd.x < 0 || mat.kd.y < 0 || mat.kd.z < 0 ||
+        mat.ke.x < 0 || mat.ke.y < 0 || mat.ke.z < 0)
+      fail(obj + ": material '" + m.name + "' has a negative or non-finite Kd or Ke");
+    mat.kd = vmin(mat.kd, Vec3(0.999f));  // energy conservation for the light transport
+    if (!m.diffuse_texname.empty())
+      mat.kd_texture = load_texture_once(scene, texture_cache, mesh.path.parent_path() / m.diffuse_texname,
+                                         obj + ": material '" + m.name + "'");
+    note_unsupported(m, unsupported);
+    scene.materials.push_back(mat);
+  }
+  scene.mesh_material_count += obj_materials.size();
+  Material fallback;
+  fallback.name = "default";
+  fallback.kd = mesh.default_kd.value_or(Vec3(0.5f));
+  scene.materials.push_back(fallback);
+  const uint32_t fallback_id = uint32_t(scene.materials.size() - 1);
+  for (const auto& term : unsupported) scene.report.unsupported.push_back(term + " (" + mesh.path.filename().string() + ")");
+
+  // Positions are shared per OBJ vertex; normals and uvs are per corner.
+  const uint32_t vertex_base = uint32_t(scene.positions.size());
+  for (size_t v = 0; v < vertex_count; ++v) {
+    const Vec3 p = mesh.transform.apply_point({attrib.vertices[3 * v], attrib.vertices[3 * v + 1], attrib.vertices[3 * v + 2]});
+    scene.positions.push_back(p);
+  }
+  for (const auto& shape : shapes) {
+    const auto& idx = shape.mesh.indices;
+    for (size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {
+      if (shape.mesh.num_face_vertices[f] != 3) fail(obj + ": shape '" + shape.name + "' has a face that is not a triangle");
+      uint32_t corner_vertex[3];
+      Vec3 corner_normal[3];
+      float uv[6] = {0, 0, 0, 0, 0, 0};
+      bool has_uv = true;
+      for (int c = 0; c < 3; ++c) {
+        const tinyobj::index_t& ix = idx[3 * f + size_t(c)];
+        if (ix.vertex_index < 0 || size_t(ix.vertex_index) >= vertex_count)
+          fail(obj + ": shape '" + shape.name + "' face " + std::to_string(f + 1) + " references vertex " +
+               std::to_string(ix.vertex_index + 1) + " of " + std::to_string(vertex_count));
+        corner_vertex[c] = vertex_base + uint32_t(ix.vertex_index);
+        if (ix.normal_index >= 0 && size_t(ix.normal_index) < attrib.normals.size() / 3 &&
+            finite3(&attrib.normals[3 * size_t(ix.normal_index)])) {
+          const float* n = &attrib.normals[3 * size_t(ix.normal_index)];
+          const Vec3 nn(n[0], n[1], n[2]);
+          corner_normal[c] = length(nn) > 0 ? mesh.transform.apply_normal(normalize(nn)) : Vec3(0);
+        }
+        if (ix.texcoord_index >= 0 && size_t(ix.texcoord_index) < attrib.texcoords.size() / 2) {
+          uv[2 * c] = attrib.texcoords[2 * size_t(ix.texcoord_index)];
+          uv[2 * c + 1] = attrib.texcoords[2 * size_t(ix.texcoord_index) + 1];
+          if (!std::isfinite(uv[2 * c]) || !std::isfinite(uv[2 * c + 1])) has_uv = false;
+        } else {
+          has_uv = false;
+        }
+      }
+      const Vec3 a = scene.positions[corner_vertex[0]], b = scene.positions[corner_vertex[1]],
+                 c = scene.positions[corner_vertex[2]];
+      const Vec3 n = cross(b - a, c - a);
+      const float area2 = length(n);
+      // Degenerate: no area, or so thin that its normal is not representable.
+      if (!(area2 > 1e-12f * std::max(1.0f, dot(b - a, b - a) + dot(c - a, c - a))) || !is_finite(normalize(n))) {
+        ++scene.report.degenerate_skipped;
+        continue;
+      }
+      for (int k = 0; k < 3; ++k) {
+        scene.indices.push_back(corner_vertex[k]);
+        const bool usable = length(corner_normal[k]) > 0.5f && is_finite(corner_normal[k]);
+        scene.corner_normals.push_back(usable ? corner_normal[k] : Vec3(0));
+      }
+      scene.corner_uv.insert(scene.corner_uv.end(), uv, uv + 6);
+      scene.tri_has_uv.push_back(has_uv ? 1 : 0);
+      const int mid = shape.mesh.material_ids.empty() ? -1 : shape.mesh.material_ids[f];
+      scene.tri_material.push_back(mid >= 0 && size_t(mid) < obj_materials.size() ? material_base + uint32_t(mid)
+                                                                                   : fallback_id);
+      scene.bounds.extend(a);
+      scene.bounds.extend(b);
+      scene.bounds.extend(c);
+    }
+  }
+}
+
+}  // namespace icr

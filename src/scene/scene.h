@@ -1,0 +1,59 @@
+/*
+ * scene.h: the loaded scene in structure-of-arrays form, ready for Embree and shading.
+ * All meshes of a scene file are merged into one triangle soup with per-triangle materials;
+ * per-corner normals and texture coordinates are kept where the OBJ has them.
+ */
+#pragma once
+#include <string>
+#include <vector>
+
+#include "core/math.h"
+#include "scene/scene_desc.h"
+#include "scene/texture.h"
+
+namespace icr {
+
+struct Material {
+  std::string name;
+  Vec3 kd{0.5f, 0.5f, 0.5f};   // Lambertian albedo (linear)
+  int kd_texture = -1;          // index into Scene::textures, or -1
+  Vec3 ke{0, 0, 0};             // emitted radiance (front side only)
+  bool emissive() const { return ke.x > 0 || ke.y > 0 || ke.z > 0; }
+};
+
+struct LoadReport {
+  size_t degenerate_skipped = 0;          // zero-area or degenerate triangles dropped at load
+  std::vector<std::string> unsupported;   // MTL terms seen and ignored, each once
+  std::vector<std::string> warnings;
+};
+
+struct Scene {
+  SceneDesc desc;
+  // Geometry, structure of arrays: vertex positions, then 3 indices per triangle.
+  std::vector<Vec3> positions;
+  std::vector<uint32_t> indices;
+  std::vector<uint32_t> tri_material;
+  std::vector<Vec3> corner_normals;   // 3 per triangle, zero vector where the OBJ has none
+  std::vector<float> corner_uv;       // 6 per triangle (u0 v0 u1 v1 u2 v2)
+  std::vector<uint8_t> tri_has_uv;
+  std::vector<Material> materials;
+  std::vector<Texture> textures;
+  Bounds bounds;
+  LoadReport report;
+  size_t mesh_material_count = 0;     // materials that came from MTL files (not added lights)
+
+  size_t triangle_count() const { return tri_material.size(); }
+  Vec3 vertex(size_t tri, int corner) const { return positions[indices[3 * tri + size_t(corner)]]; }
+  Vec3 albedo(size_t tri, float b1, float b2) const;
+  Vec3 geometric_normal(size_t tri) const;  // unit, counter-clockwise winding
+  Vec3 shading_normal(size_t tri, float b1, float b2) const;
+};
+
+// Loads every mesh of the description and adds its quad lights as emissive geometry.
+// Throws InputError for unreadable or malformed input.
+Scene load_scene(const SceneDesc& desc);
+
+// Appends one OBJ (with its MTL and textures) to `scene` (mesh.cpp).
+void append_obj(Scene& scene, const MeshDesc& mesh);
+
+}  // namespace icr

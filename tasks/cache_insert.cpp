@@ -1,0 +1,27 @@
+/*
+ * cache_insert.cpp: see cache_insert.h.
+ */
+#include "tasks/cache_insert.h"
+
+namespace icr {
+
+float clamp_record_radius(const FrameContext& frame, Record& r) {
+  const RenderSettings& s = frame.shading.settings;
+  float radius = r.radius;
+  const Vec3 grad(luminance({r.trans_grad[0].x, r.trans_grad[1].x, r.trans_grad[2].x}),
+                  luminance({r.trans_grad[0].y, r.trans_grad[1].y, r.trans_grad[2].y}),
+                  luminance({r.trans_grad[0].z, r.trans_grad[1].z, r.trans_grad[2].z}));
+  const float grad_len = length(grad), e = luminance(r.irradiance);
+  if (grad_len > 0 && e > 0) radius = std::min(radius, e / grad_len);
+  const float pixel = frame.shading.camera.pixel_footprint(r.position);
+  const float influence = std::clamp(s.accuracy * radius, s.min_spacing_px * pixel, s.max_spacing_px * pixel);
+  r.radius = influence / s.accuracy;
+  return influence;
+}
+
+void cache_insert(const FrameContext& frame, Record& record) {
+  const float influence = clamp_record_radius(frame, record);
+  frame.cache->insert(record, influence);
+}
+
+}  // namespace icr

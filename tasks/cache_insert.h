@@ -1,0 +1,19 @@
+/*
+ * cache_insert.h: the task that stores a computed record. It clamps the record's radius the
+ * way production caches do (Tabellion & Lamorlette 2004; Krivanek et al. 2006) and inserts it:
+ *  - by the gradient: R <= E / |grad_t E| (luminance), so a record never extrapolates past
+ *    the point where its own gradient says irradiance has doubled or vanished;
+ *  - by the image: a * R between --min-spacing and --max-spacing pixels, projected at the
+ *    record's depth through the camera.
+ */
+#pragma once
+#include "cache/record.h"
+#include "tasks/frame_context.h"
+
+namespace icr {
+
+// Clamps record.radius in place and returns the influence radius a * R (world units).
+float clamp_record_radius(const FrameContext& frame, Record& record);
+void cache_insert(const FrameContext& frame, Record& record);
+
+}  // namespace icr

@@ -1,0 +1,16 @@
+/*
+ * irradiance_evaluate.h: the task run on a cache miss: trace a record's hemisphere rays and
+ * turn them into a record (irradiance, harmonic-mean distance, gradients). The rows of strata
+ * are a parallel_for inside an isolated region, so idle threads can help with a record near
+ * the end of a frame while the waiting thread never picks up an unrelated tile meanwhile.
+ */
+#pragma once
+#include "accel/surface.h"
+#include "cache/record.h"
+#include "tasks/frame_context.h"
+
+namespace icr {
+
+Record evaluate_irradiance(const FrameContext& frame, const SurfacePoint& sp, uint32_t level);
+
+}  // namespace icr
