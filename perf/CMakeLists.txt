@@ -1,1 +1,3 @@
-
+# perf/: tools and Google Benchmark microbenchmarks. Timings are never ctest results.
+add_executable(icrender-compare imgcompare.cpp)
+target_link_libraries(icrender-compare PRIVATE icrender_core)

@@ -34,7 +34,7 @@ Vec3 shade_camera_sample(const FrameContext& frame, int px, int py, int sample, 
   const ShadingContext& ctx = frame.shading;
   const RenderSettings& s = ctx.settings;
   const uint32_t pixel_key = uint32_t(py) * uint32_t(ctx.camera.width()) + uint32_t(px);
-  Rng rng(pixel_key, uint32_t(sample), 0xca3e);
+  Rng rng(pixel_key, uint32_t(sample), 0xca3e + s.seed * 0x9e3779b9u);
   const int spp = s.gi == GiMode::path ? s.path_spp : s.spp;
   float jx, jy;
   sample_2d(sample, spp, pixel_key, rng, jx, jy);

@@ -38,6 +38,7 @@ struct Options {
   bool overture = false, no_overture = false, quiet = false;
   int tile = 16;
   int cache_mb = 4096;
+  std::optional<uint32_t> seed;
 };
 
 const CLI::Validator kFinite(
@@ -75,6 +76,7 @@ void apply_overrides(const Options& o, SceneDesc& desc) {
   if (o.accuracy) r.accuracy = *o.accuracy;
   if (o.min_spacing) r.min_spacing_px = *o.min_spacing;
   if (o.max_spacing) r.max_spacing_px = *o.max_spacing;
+  if (o.seed) r.seed = *o.seed;
   if (o.overture) r.overture = true;
   if (o.no_overture) r.overture = false;
   validate_camera(desc.camera, "options (--width/--height)");
@@ -160,6 +162,7 @@ int main(int argc, char** argv) {
   auto* ov = render->add_flag("--overture", o.overture, "prime the cache at low resolution first (default)");
   render->add_flag("--no-overture", o.no_overture, "skip the overture pass")->excludes(ov);
   render->add_option("--cache", o.cache, "cache variant: tra, lck, lw or wf (default)")->check(CLI::IsMember({"tra", "lck", "lw", "wf"}));
+  render->add_option("--seed", o.seed, "seed of every random stream (default 0)");
   render->add_option("--tile", o.tile, "tile size in pixels (default 16)")->check(CLI::Range(1, 4096));
   render->add_option("--cache-mb", o.cache_mb, "irradiance cache memory cap in MiB (default 4096)")->check(CLI::Range(1, 1 << 20));
   try {

@@ -29,7 +29,7 @@ void gather_hemisphere_rows(const ShadingContext& ctx, const SurfacePoint& sp, u
                             int row_end, const DeeperIndirect* deeper, HemisphereSamples& out, RayCounts& counts) {
   const int M = out.layout.theta, N = out.layout.phi;
   const Frame frame(sp.ns);
-  const uint32_t seed = record_seed(sp.p, level);
+  const uint32_t seed = record_seed(sp.p, level) ^ hash_u32(ctx.settings.seed);
   for (int j = row_begin; j < row_end; ++j) {
     Rng rng(seed, uint32_t(j), 0x4e4d);  // one stream per row: rows may run on different threads
     for (int k = 0; k < N; ++k) {

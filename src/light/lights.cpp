@@ -23,10 +23,10 @@ Lights::Lights(const Scene& scene, const Accel& accel)
     cdf_.push_back(float(total));
   }
   pmf_.resize(emitters_.size());
-  for (size_t i = 0; i < emitters_.size(); ++i) {
-    const float prev = i == 0 ? 0.0f : cdf_[i - 1];
-    pmf_[i] = float((cdf_[i] - prev) / total);
-    cdf_[i] = float(cdf_[i] / total);
+  for (size_t i = emitters_.size(); i-- > 0;) {  // backwards: cdf_[i - 1] is still unnormalised
+    const double prev = i == 0 ? 0.0 : double(cdf_[i - 1]);
+    pmf_[i] = float((double(cdf_[i]) - prev) / total);
+    cdf_[i] = float(double(cdf_[i]) / total);
   }
   if (!cdf_.empty()) cdf_.back() = 1.0f;
   if (sun_.enabled) {

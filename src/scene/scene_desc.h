@@ -56,6 +56,7 @@ struct RenderSettings {
   float max_spacing_px = 20.0f;
   bool overture = true;
   int path_spp = 64;              // samples per pixel for --gi path
+  uint32_t seed = 0;              // varies every random stream (independent renders of one scene)
 };
 
 struct SceneDesc {
