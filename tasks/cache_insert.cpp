@@ -21,6 +21,8 @@ float clamp_record_radius(const FrameContext& frame, Record& r) {
 
 void cache_insert(const FrameContext& frame, Record& record) {
   const float influence = clamp_record_radius(frame, record);
+  if (!frame.shading.settings.gradients)
+    for (int c = 0; c < 3; ++c) record.rot_grad[c] = record.trans_grad[c] = Vec3(0);
   frame.cache->insert(record, influence);
 }
 

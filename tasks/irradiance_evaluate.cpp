@@ -14,13 +14,8 @@ namespace icr {
 
 Record evaluate_irradiance(const FrameContext& frame, const SurfacePoint& sp, uint32_t level) {
   const RenderSettings& settings = frame.shading.settings;
-  HemisphereSamples samples;
-  samples.layout = hemisphere_layout(settings.rays_per_record);
-  const size_t n = size_t(samples.layout.theta) * size_t(samples.layout.phi);
-  samples.radiance.resize(n);
-  samples.distance.resize(n);
-  samples.sin2.resize(n);
-  samples.phi.resize(n);
+  HemisphereSamples samples = make_hemisphere_samples(settings.rays_per_record);
+  const uint32_t seed = record_seed(sp.p, level, settings.seed);
 
   const bool deeper_bounces = int(level) + 1 < settings.bounces;
   const DeeperIndirect deeper = [&frame](const SurfacePoint& h, uint32_t deeper_level) {
@@ -29,7 +24,7 @@ Record evaluate_irradiance(const FrameContext& frame, const SurfacePoint& sp, ui
   tbb::this_task_arena::isolate([&] {
     tbb::parallel_for(tbb::blocked_range<int>(0, samples.layout.theta, 4), [&](const tbb::blocked_range<int>& rows) {
       RayCounts counts;
-      gather_hemisphere_rows(frame.shading, sp, level, rows.begin(), rows.end(), deeper_bounces ? &deeper : nullptr,
+      gather_hemisphere_rows(frame.shading, sp, level, seed, rows.begin(), rows.end(), deeper_bounces ? &deeper : nullptr,
                              samples, counts);
       frame.stats->local().rays += counts;
     });

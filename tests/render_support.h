@@ -5,9 +5,6 @@
 #pragma once
 #include <functional>
 
-#include <tbb/global_control.h>
-#include <tbb/task_arena.h>
-
 #include "render/renderer.h"
 #include "scene/assets.h"
 #include "scene/scene.h"
@@ -29,15 +26,11 @@ inline RenderOutput render_desc(const SceneDesc& desc, CacheVariant variant = Ca
   options.threads = threads;
   options.cache = variant;
   RenderOutput out;
-  tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, size_t(threads));
-  tbb::task_arena arena(threads);
-  arena.execute([&] {
-    Renderer renderer(scene, options);
-    for (int f = 0; f < frames; ++f) {
-      out.stats = RenderStats();
-      out.film = renderer.render_frame(out.stats);
-    }
-  });
+  Renderer renderer(scene, options);
+  for (int f = 0; f < frames; ++f) {
+    out.stats = RenderStats();
+    out.film = renderer.render_frame(out.stats);
+  }
   return out;
 }
 

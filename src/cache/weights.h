@@ -12,7 +12,10 @@
 namespace icr {
 
 inline float ward_error(Vec3 x, Vec3 n, Vec3 xi, Vec3 ni, float radius) {
-  const float cos_term = std::max(0.0f, 1.0f - dot(n, ni));
+  float cos_term = std::max(0.0f, 1.0f - dot(n, ni));
+  // The dot product of two equal unit vectors rounds to 1 - 1e-7, whose square root (3e-4)
+  // would cap a record's weight at its own position; angles below 0.1 degrees count as 0.
+  if (cos_term < 1e-6f) cos_term = 0;
   return length(x - xi) / radius + std::sqrt(cos_term);
 }
 

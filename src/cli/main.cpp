@@ -9,20 +9,25 @@
  * Every failure prints one line "icrender: error: ..." naming the file, field or option, and
  * exits non-zero without writing an image.
  */
+#include <charconv>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <optional>
+#include <sstream>
 
 #include <CLI/CLI.hpp>
 #include <OpenImageIO/oiioversion.h>
 #include <embree3/rtcore_config.h>
-#include <tbb/global_control.h>
-#include <tbb/task_arena.h>
 #include <tbb/version.h>
 
 #include "render/image_io.h"
 #include "render/renderer.h"
+#include "render/stats.h"
 #include "scene/assets.h"
 #include "scene/error.h"
 
@@ -35,23 +40,47 @@ struct Options {
   int threads = 1;
   std::optional<int> spp, width, height, bounces, rays_per_record, light_samples;
   std::optional<float> accuracy, min_spacing, max_spacing;
-  bool overture = false, no_overture = false, quiet = false;
+  bool overture = false, no_overture = false, no_gradients = false, quiet = false;
   int tile = 16;
   int cache_mb = 4096;
   std::optional<uint32_t> seed;
 };
 
-const CLI::Validator kFinite(
-    [](std::string& text) {
-      try {
-        const double v = std::stod(text);
-        if (!std::isfinite(v)) return std::string("value must be a finite number");
-      } catch (...) {
-        return std::string("value is not a number: ") + text;
-      }
-      return std::string();
-    },
-    "FINITE", "finite");
+// Number validators whose messages say what is wrong ("'abc' is not an integer") instead of
+// CLI11's "Value abc not in range"; CLI11 prefixes the option name.
+CLI::Validator int_in(long long lo, long long hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) -> std::string {
+        const char* begin = text.data() + (text.size() > 1 && text[0] == '+' ? 1 : 0);
+        long long v = 0;
+        const auto [ptr, ec] = std::from_chars(begin, text.data() + text.size(), v);
+        if (ec == std::errc::result_out_of_range) return "'" + text + "' is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+        if (ec != std::errc() || ptr != text.data() + text.size() || text.empty()) return "'" + text + "' is not an integer";
+        if (v < lo || v > hi) return text + " is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+        return std::string();
+      },
+      "INT in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]", "int_in");
+}
+
+std::string short_number(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+CLI::Validator finite_in(double lo, double hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) -> std::string {
+        const char* begin = text.c_str();
+        char* end = nullptr;
+        const double v = std::strtod(begin, &end);
+        if (end == begin || *end != '\0') return "'" + text + "' is not a number";
+        if (!std::isfinite(v)) return "'" + text + "' is not a finite number";
+        if (v < lo || v > hi) return text + " is out of range [" + short_number(lo) + ", " + short_number(hi) + "]";
+        return std::string();
+      },
+      "NUMBER in [" + short_number(lo) + ", " + short_number(hi) + "]", "finite_in");
+}
 
 std::string version_line() {
   return std::string("icrender ") + ICRENDER_VERSION + " (Embree " + std::to_string(RTC_VERSION_MAJOR) + "." +
@@ -63,33 +92,50 @@ void apply_overrides(const Options& o, SceneDesc& desc) {
   if (o.width) desc.camera.width = *o.width;
   if (o.height) desc.camera.height = *o.height;
   RenderSettings& r = desc.render;
-  if (o.spp) (r.gi == GiMode::path || o.gi == "path" ? r.path_spp : r.spp) = *o.spp;
   if (!o.gi.empty()) {
     if (o.gi == "none") r.gi = GiMode::none;
     else if (o.gi == "ic") r.gi = GiMode::ic;
     else if (o.gi == "path") r.gi = GiMode::path;
     else fail("--gi: unknown mode '" + o.gi + "' (expected none, ic or path)");
   }
+  if (o.spp) (r.gi == GiMode::path ? r.path_spp : r.spp) = *o.spp;  // after --gi: the final mode decides
   if (o.bounces) r.bounces = *o.bounces;
   if (o.rays_per_record) r.rays_per_record = *o.rays_per_record;
   if (o.light_samples) r.light_samples = *o.light_samples;
   if (o.accuracy) r.accuracy = *o.accuracy;
   if (o.min_spacing) r.min_spacing_px = *o.min_spacing;
   if (o.max_spacing) r.max_spacing_px = *o.max_spacing;
-  if (o.seed) r.seed = *o.seed;
   if (o.overture) r.overture = true;
   if (o.no_overture) r.overture = false;
-  validate_camera(desc.camera, "options (--width/--height)");
-  validate_render_settings(desc.render, "options (render)");
+  if (o.no_gradients) r.gradients = false;
+  if ((o.min_spacing || o.max_spacing) && !(r.max_spacing_px >= r.min_spacing_px))
+    fail("--min-spacing/--max-spacing: the largest record radius (" + short_number(r.max_spacing_px) +
+         ") is below the smallest (" + short_number(r.min_spacing_px) + ")");
+  // The options are range-checked by CLI11; this catches combinations with the scene file.
+  try {
+    validate_camera(desc.camera, "camera");
+    validate_render_settings(desc.render, "render");
+  } catch (const InputError& e) {
+    fail(o.scene + " with the command-line options: " + e.what());
+  }
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
+// Everything that can be checked is checked before the render starts and before anything is
+// written: the output and --stats paths, the options, the scene file, the meshes, materials and
+// textures. The image is written only after a complete render, the statistics after the image.
 int run_render(const Options& o) {
   const auto t0 = std::chrono::steady_clock::now();
   check_output_path(o.output);
+  if (!o.stats.empty()) {
+    check_stats_path(o.stats);
+    std::error_code ec;
+    if (std::filesystem::weakly_canonical(o.stats, ec) == std::filesystem::weakly_canonical(o.output, ec))
+      fail("--stats " + o.stats + ": same file as the output image");
+  }
   const CacheVariant variant = parse_cache_variant(o.cache);
   const AssetPaths assets(o.assets);
   SceneDesc desc = load_scene_desc(o.scene, assets);
@@ -109,25 +155,28 @@ int run_render(const Options& o) {
       std::cerr << "icrender: note: skipped " << scene.report.degenerate_skipped << " degenerate triangles\n";
   }
 
-  tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, size_t(o.threads));
-  tbb::task_arena arena(o.threads);
   RenderOptions options;
   options.threads = o.threads;
   options.cache = variant;
   options.tile = o.tile;
   options.cache_max_bytes = size_t(o.cache_mb) << 20;
   options.progress = !o.quiet;
-  Film film;
-  arena.execute([&] {
-    Renderer renderer(scene, options);
-    if (renderer.lights().empty())
-      std::cerr << "icrender: warning: " << o.scene << ": the scene has no light; the image will be black\n";
-    film = renderer.render_frame(stats);
-  });
+  Renderer renderer(scene, options);  // runs its frames in an arena of options.threads
+  if (renderer.lights().empty())
+    std::cerr << "icrender: warning: " << o.scene << ": the scene has no light; the image will be black\n";
+  const Film film = renderer.render_frame(stats);
   const auto t_write = std::chrono::steady_clock::now();
   write_image(o.output, film);
   stats.write_s = seconds_since(t_write);
-  if (!o.stats.empty()) write_stats(o.stats, stats_to_json(stats));
+  if (!o.stats.empty()) {
+    try {
+      write_stats(o.stats, stats_to_json(stats));
+    } catch (...) {  // a failed run leaves no image behind
+      std::error_code ec;
+      std::filesystem::remove(o.output, ec);
+      throw;
+    }
+  }
   if (!o.quiet)
     std::cerr << "icrender: wrote " << o.output << " (" << film.width << "x" << film.height << ", "
               << stats.render_s << " s render, " << stats.totals.records_created << " records)\n";
@@ -140,46 +189,60 @@ int main(int argc, char** argv) {
   CLI::App app{"icrender: global illumination through a shared irradiance cache"};
   app.set_version_flag("--version", version_line());
   app.require_subcommand(1);
-  app.failure_message([](const CLI::App*, const CLI::Error& e) { return std::string("icrender: error: ") + e.what() + "\n"; });
+  // One line per parse error. CLI11's own "simple" message adds a "Run with --help" line.
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    std::string what = e.what();
+    for (const char* prefix : {"The following arguments were not expected: ", "The following argument was not expected: "})
+      if (what.rfind(prefix, 0) == 0) what = "unknown option or argument: " + what.substr(std::strlen(prefix)) + " (see --help)";
+    return "icrender: error: " + one_line(what) + "\n";
+  });
   Options o;
   CLI::App* render = app.add_subcommand("render", "render a scene file to an image");
   render->add_option("scene", o.scene, "scene file (JSON)")->required();
   render->add_option("-o,--output", o.output, "output image (.exr, .png or .hdr)")->required();
-  render->add_option("--threads", o.threads, "TBB threads (may exceed the cores)")->check(CLI::Range(1, 4096));
-  render->add_option("--spp", o.spp, "camera samples per pixel")->check(CLI::Range(1, 65536));
-  render->add_option("--width", o.width, "image width in pixels")->check(CLI::Range(1, 16384));
-  render->add_option("--height", o.height, "image height in pixels")->check(CLI::Range(1, 16384));
+  render->add_option("--threads", o.threads, "TBB threads (may exceed the cores)")->check(int_in(1, 4096));
+  render->add_option("--spp", o.spp, "camera samples per pixel")->check(int_in(1, 65536));
+  render->add_option("--width", o.width, "image width in pixels")->check(int_in(1, 16384));
+  render->add_option("--height", o.height, "image height in pixels")->check(int_in(1, 16384));
   render->add_option("--assets", o.assets, "folder searched for meshes (repeatable)");
   render->add_option("--stats", o.stats, "write statistics as JSON");
   render->add_flag("--quiet", o.quiet, "no progress or notes on stderr");
   render->add_option("--gi", o.gi, "indirect light: none, ic (default) or path")->check(CLI::IsMember({"none", "ic", "path"}));
-  render->add_option("--bounces", o.bounces, "indirect diffuse bounces (default 1)")->check(CLI::Range(0, 16));
-  render->add_option("--rays-per-record", o.rays_per_record, "hemisphere rays per record (default 512)")->check(CLI::Range(16, 65536));
-  render->add_option("--light-samples", o.light_samples, "area-light samples per camera sample")->check(CLI::Range(1, 4096));
-  render->add_option("--accuracy", o.accuracy, "Ward's accuracy a (default 0.2)")->check(kFinite & CLI::Range(1e-4, 2.0));
-  render->add_option("--min-spacing", o.min_spacing, "smallest record radius, pixels")->check(kFinite & CLI::Range(1e-3, 1e5));
-  render->add_option("--max-spacing", o.max_spacing, "largest record radius, pixels")->check(kFinite & CLI::Range(1e-3, 1e5));
+  render->add_option("--bounces", o.bounces, "indirect diffuse bounces (default 1)")->check(int_in(0, 16));
+  render->add_option("--rays-per-record", o.rays_per_record, "hemisphere rays per record (default 512)")->check(int_in(16, 65536));
+  render->add_option("--light-samples", o.light_samples, "area-light samples per camera sample")->check(int_in(1, 4096));
+  render->add_option("--accuracy", o.accuracy, "Ward's accuracy a (default 0.2)")->check(finite_in(1e-4, 2.0));
+  render->add_option("--min-spacing", o.min_spacing, "smallest record radius, pixels")->check(finite_in(1e-3, 1e5));
+  render->add_option("--max-spacing", o.max_spacing, "largest record radius, pixels")->check(finite_in(1e-3, 1e5));
   auto* ov = render->add_flag("--overture", o.overture, "prime the cache at low resolution first (default)");
   render->add_flag("--no-overture", o.no_overture, "skip the overture pass")->excludes(ov);
+  render->add_flag("--no-gradients", o.no_gradients, "interpolate records without their gradients");
   render->add_option("--cache", o.cache, "cache variant: tra, lck, lw or wf (default)")->check(CLI::IsMember({"tra", "lck", "lw", "wf"}));
   render->add_option("--seed", o.seed, "seed of every random stream (default 0)");
-  render->add_option("--tile", o.tile, "tile size in pixels (default 16)")->check(CLI::Range(1, 4096));
-  render->add_option("--cache-mb", o.cache_mb, "irradiance cache memory cap in MiB (default 4096)")->check(CLI::Range(1, 1 << 20));
+  render->add_option("--tile", o.tile, "tile size in pixels (default 16)")->check(int_in(1, 4096));
+  render->add_option("--cache-mb", o.cache_mb, "irradiance cache memory cap in MiB (default 4096)")->check(int_in(1, 1 << 20));
+  if (argc >= 2 && argv[1][0] != '-' && std::strcmp(argv[1], "render") != 0) {
+    std::fprintf(stderr, "icrender: error: unknown command '%s' (expected: render; see --help)\n",
+                 one_line(argv[1]).c_str());
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return app.exit(e);  // 0 for --help and --version
   }
   try {
     return run_render(o);
   } catch (const InputError& e) {
-    std::fprintf(stderr, "icrender: error: %s\n", e.what());
+    std::fprintf(stderr, "icrender: error: %s\n", one_line(e.what()).c_str());
   } catch (const CacheFull& e) {
-    std::fprintf(stderr, "icrender: error: %s (raise --cache-mb)\n", e.what());
+    std::fprintf(stderr, "icrender: error: %s (raise --cache-mb)\n", one_line(e.what()).c_str());
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "icrender: error: out of memory\n");
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "icrender: error: %s\n", e.what());
+    std::fprintf(stderr, "icrender: error: %s\n", one_line(e.what()).c_str());
+  } catch (...) {
+    std::fprintf(stderr, "icrender: error: unexpected failure\n");
   }
   return 1;
 }

@@ -20,7 +20,7 @@ inline uint32_t hash_combine(uint32_t a, uint32_t b) { return hash_u32(a ^ (hash
 class Rng {
  public:
   explicit Rng(uint32_t key_a, uint32_t key_b = 0, uint32_t key_c = 0)
-      : state_(uint64_t(hash_combine(hash_combine(key_a, key_b), key_c)) << 32 | hash_u32(key_a + 0x68bc21ebu * key_c)) {
+      : state_(splitmix64(splitmix64((uint64_t(key_a) << 32) | key_b) ^ (uint64_t(key_c) * 0x9e3779b97f4a7c15ull))) {
     next_u32();
   }
   uint32_t next_u32() {
@@ -34,6 +34,13 @@ class Rng {
   float uniform() { return float(next_u32() >> 8) * (1.0f / 16777216.0f); }
 
  private:
+  // A full-avalanche 64-bit mix (Steele et al.), so distinct keys give distinct streams.
+  static uint64_t splitmix64(uint64_t z) {
+    z += 0x9e3779b97f4a7c15ull;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+  }
   uint64_t state_;
 };
 

@@ -19,17 +19,28 @@ HemisphereLayout hemisphere_layout(int rays) {
   return l;
 }
 
-uint32_t record_seed(Vec3 p, uint32_t level) {
+uint32_t record_seed(Vec3 p, uint32_t level, uint32_t render_seed) {
   uint32_t bits[3];
   std::memcpy(bits, &p, sizeof bits);
-  return hash_combine(hash_combine(hash_combine(bits[0], bits[1]), bits[2]), level);
+  return hash_combine(hash_combine(hash_combine(hash_combine(bits[0], bits[1]), bits[2]), level), render_seed);
 }
 
-void gather_hemisphere_rows(const ShadingContext& ctx, const SurfacePoint& sp, uint32_t level, int row_begin,
-                            int row_end, const DeeperIndirect* deeper, HemisphereSamples& out, RayCounts& counts) {
+HemisphereSamples make_hemisphere_samples(int rays) {
+  HemisphereSamples s;
+  s.layout = hemisphere_layout(rays);
+  const size_t n = size_t(s.layout.theta) * size_t(s.layout.phi);
+  s.radiance.resize(n);
+  s.distance.resize(n);
+  s.sin2.resize(n);
+  s.phi.resize(n);
+  return s;
+}
+
+void gather_hemisphere_rows(const ShadingContext& ctx, const SurfacePoint& sp, uint32_t level, uint32_t seed,
+                            int row_begin, int row_end, const DeeperIndirect* deeper, HemisphereSamples& out,
+                            RayCounts& counts) {
   const int M = out.layout.theta, N = out.layout.phi;
   const Frame frame(sp.ns);
-  const uint32_t seed = record_seed(sp.p, level) ^ hash_u32(ctx.settings.seed);
   for (int j = row_begin; j < row_end; ++j) {
     Rng rng(seed, uint32_t(j), 0x4e4d);  // one stream per row: rows may run on different threads
     for (int k = 0; k < N; ++k) {

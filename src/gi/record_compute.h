@@ -41,11 +41,16 @@ struct HemisphereSamples {
 // The record formulas on gathered samples (pure; unit-tested). `frame` is the record's frame.
 Record record_from_samples(const HemisphereSamples& s, const Frame& frame, Vec3 position);
 
-// Traces the hemisphere rays for strata rows [row_begin, row_end) into `out`.
-void gather_hemisphere_rows(const ShadingContext& ctx, const SurfacePoint& sp, uint32_t level, int row_begin,
-                            int row_end, const DeeperIndirect* deeper, HemisphereSamples& out, RayCounts& counts);
+// Traces the hemisphere rays for strata rows [row_begin, row_end) into `out`, with random
+// streams keyed by `seed` (see record_seed).
+void gather_hemisphere_rows(const ShadingContext& ctx, const SurfacePoint& sp, uint32_t level, uint32_t seed,
+                            int row_begin, int row_end, const DeeperIndirect* deeper, HemisphereSamples& out,
+                            RayCounts& counts);
+
+// Sizes `samples` for `rays` rays.
+HemisphereSamples make_hemisphere_samples(int rays);
 
 // Deterministic seed for a record at this point (independent of thread and order).
-uint32_t record_seed(Vec3 p, uint32_t level);
+uint32_t record_seed(Vec3 p, uint32_t level, uint32_t render_seed);
 
 }  // namespace icr

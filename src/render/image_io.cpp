@@ -30,6 +30,8 @@ void check_output_path(const fs::path& path) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) fail("-o " + path.string() + ": folder " + dir.string() + " does not exist");
   if (access(dir.c_str(), W_OK) != 0) fail("-o " + path.string() + ": folder " + dir.string() + " is not writable");
+  if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))
+    fail("-o " + path.string() + ": exists and is not a regular file");
 }
 
 void write_image(const fs::path& path, const Film& film) {
@@ -37,6 +39,7 @@ void write_image(const fs::path& path, const Film& film) {
   const std::string ext = lower_extension(path);
   const fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
   const fs::path tmp = dir / ("." + path.stem().string() + ".tmp-" + std::to_string(getpid()) + ext);
+  QuietStderr quiet;  // libpng would print its own copy of any error
   auto out = OIIO::ImageOutput::create(tmp.string());
   if (!out) fail("-o " + path.string() + ": no image writer for '" + ext + "': " + OIIO::geterror());
   const bool png = ext == ".png";
@@ -64,6 +67,7 @@ void write_image(const fs::path& path, const Film& film) {
 }
 
 Film read_image(const fs::path& path) {
+  QuietStderr quiet;
   auto in = OIIO::ImageInput::open(path.string());
   if (!in) fail(path.string() + ": cannot read image: " + OIIO::geterror());
   const OIIO::ImageSpec& spec = in->spec();

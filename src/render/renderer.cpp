@@ -6,6 +6,8 @@
 #include <chrono>
 
 #include <tbb/enumerable_thread_specific.h>
+#include <tbb/global_control.h>
+#include <tbb/task_arena.h>
 
 #include "render/progress.h"
 #include "tasks/task_graph.h"
@@ -42,6 +44,16 @@ Renderer::Renderer(const Scene& scene, const RenderOptions& options) : scene_(sc
 Renderer::~Renderer() = default;
 
 Film Renderer::render_frame(RenderStats& stats) {
+  // The frame runs in an arena of exactly the requested size; global_control lifts TBB's
+  // default cap (the core count) so that more threads than cores really run.
+  tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, size_t(options_.threads));
+  tbb::task_arena arena(options_.threads);
+  Film film;
+  arena.execute([&] { film = render_frame_in_arena(stats); });
+  return film;
+}
+
+Film Renderer::render_frame_in_arena(RenderStats& stats) {
   const RenderSettings& settings = scene_.desc.render;
   Film film(camera_->width(), camera_->height());
   tbb::enumerable_thread_specific<ThreadStats> thread_stats;

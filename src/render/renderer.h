@@ -38,6 +38,7 @@ class Renderer {
   double accel_build_seconds() const { return accel_seconds_; }
 
  private:
+  Film render_frame_in_arena(RenderStats& stats);
   const Scene& scene_;
   RenderOptions options_;
   std::unique_ptr<Accel> accel_;

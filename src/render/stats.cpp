@@ -47,18 +47,36 @@ nlohmann::json stats_to_json(const RenderStats& s) {
   return j;
 }
 
+void check_stats_path(const std::filesystem::path& path) {
+  namespace fs = std::filesystem;
+  const fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+  std::error_code ec;
+  if (path.filename().empty()) fail("--stats " + path.string() + ": not a file name");
+  if (!fs::is_directory(dir, ec)) fail("--stats " + path.string() + ": folder " + dir.string() + " does not exist");
+  if (access(dir.c_str(), W_OK) != 0) fail("--stats " + path.string() + ": folder " + dir.string() + " is not writable");
+  if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))
+    fail("--stats " + path.string() + ": exists and is not a regular file");
+}
+
 void write_stats(const std::filesystem::path& path, const nlohmann::json& stats) {
+  check_stats_path(path);
   const auto dir = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
   const auto tmp = dir / ("." + path.filename().string() + ".tmp-" + std::to_string(getpid()));
+  std::error_code ec;
   {
     std::ofstream out(tmp);
-    if (!out) fail("--stats " + path.string() + ": cannot write");
-    out << stats.dump(2) << "\n";
-    if (!out) fail("--stats " + path.string() + ": cannot write");
+    if (out) out << stats.dump(2) << "\n";
+    out.close();
+    if (!out) {
+      std::filesystem::remove(tmp, ec);
+      fail("--stats " + path.string() + ": cannot write");
+    }
   }
-  std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
-  if (ec) fail("--stats " + path.string() + ": cannot rename into place");
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    fail("--stats " + path.string() + ": cannot rename into place");
+  }
 }
 
 }  // namespace icr

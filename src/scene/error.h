@@ -12,6 +12,25 @@ struct InputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Throws InputError(one_line(message)).
 [[noreturn]] void fail(const std::string& message);
+
+// `text` as one line: each run of line breaks, tabs and other control characters becomes one
+// space and trailing spaces go (messages from libraries often span several lines).
+std::string one_line(const std::string& text);
+
+// While alive, file descriptor 2 goes to /dev/null: some image libraries (libpng) print their
+// own messages to stderr besides returning an error, which would break the one-line rule.
+// Used only around single-threaded image reading and writing.
+class QuietStderr {
+ public:
+  QuietStderr();
+  ~QuietStderr();
+  QuietStderr(const QuietStderr&) = delete;
+  QuietStderr& operator=(const QuietStderr&) = delete;
+
+ private:
+  int saved_ = -1;
+};
 
 }  // namespace icr

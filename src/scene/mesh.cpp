@@ -1,11 +1,17 @@
 /*
  * mesh.cpp: OBJ + MTL through tinyobjloader into the scene's structure of arrays.
- * Faces are triangulated; faces with indices out of range, non-finite coordinates or a
- * missing material library are errors; zero-area triangles are skipped and counted.
+ * Faces are triangulated; faces with indices out of range or fewer than 3 vertices, non-finite
+ * coordinates, a missing material library or texture, and a mesh without faces are errors
+ * (naming the file and, where known, the line); zero-area triangles are skipped and counted.
  */
+#include <algorithm>
+#include <charconv>
+#include <cstdlib>
+#include <fstream>
 #include <map>
-#include <sstream>
+#include <optional>
 #include <set>
+#include <sstream>
 
 #include <tiny_obj_loader.h>
 
@@ -52,6 +58,105 @@ int load_texture_once(Scene& scene, std::map<std::string, int>& cache, const std
 
 bool finite3(const float* v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
 
+// Whitespace-separated tokens of one line, without a trailing comment.
+std::vector<std::string> tokens_of(const std::string& line) {
+  std::vector<std::string> tokens;
+  std::stringstream in(line.substr(0, line.find('#')));
+  for (std::string t; in >> t;) tokens.push_back(t);
+  return tokens;
+}
+
+// The whole token as a number, or nullopt. Accepts "nan" and "inf" (so they can be named).
+std::optional<double> parse_number(const std::string& token) {
+  const char* begin = token.c_str();
+  char* end = nullptr;
+  const double v = std::strtod(begin, &end);  // overflow gives inf: reported as not finite
+  if (end == begin || *end != '\0') return std::nullopt;
+  return v;
+}
+
+std::optional<long long> parse_index(const std::string& token) {
+  const std::string head = token.substr(0, token.find('/'));
+  long long v = 0;
+  const auto [ptr, ec] = std::from_chars(head.data(), head.data() + head.size(), v);
+  if (ec != std::errc() || ptr != head.data() + head.size()) return std::nullopt;
+  return v;
+}
+
+std::string read_text(const std::filesystem::path& file, const std::string& what) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream text;
+  if (in) text << in.rdbuf();
+  if (!in || in.bad()) fail(file.string() + ": cannot read " + what);
+  return text.str();
+}
+
+// Kd and Ke, the terms the renderer uses, must be finite numbers (tinyobjloader reads "nan"
+// as 0 without a word).
+void precheck_mtl(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) fail(file.string() + ": material library is a folder");
+  if (!std::filesystem::is_regular_file(file, ec)) return;  // tinyobjloader reports it missing
+  std::stringstream lines(read_text(file, "material library"));
+  size_t number = 0;
+  for (std::string line; std::getline(lines, line);) {
+    ++number;
+    const auto t = tokens_of(line);
+    if (t.empty() || (t[0] != "Kd" && t[0] != "Ke")) continue;
+    const std::string where = file.string() + ": line " + std::to_string(number) + ": " + t[0];
+    if (t.size() != 4) fail(where + ": expected 3 numbers");
+    for (size_t i = 1; i < 4; ++i) {
+      const auto v = parse_number(t[i]);
+      if (!v) fail(where + ": '" + t[i] + "' is not a number");
+      if (!std::isfinite(*v)) fail(where + ": '" + t[i] + "' is not a finite number");
+    }
+  }
+}
+
+// A pass over the OBJ text before tinyobjloader, which reads "nan", "inf" or "abc" as a
+// coordinate without complaint and drops faces of fewer than 3 vertices: vertex lines must hold
+// finite numbers, faces at least 3 indices in range, and the mesh at least one face. Errors
+// name the line.
+void precheck_obj(const std::filesystem::path& file, const std::string& obj) {
+  std::stringstream lines(read_text(file, "OBJ file"));
+  size_t number = 0, vertices = 0, faces = 0;
+  long long max_index = 0;
+  size_t max_index_line = 0;
+  for (std::string line; std::getline(lines, line);) {
+    ++number;
+    const auto t = tokens_of(line);
+    if (t.empty()) continue;
+    const std::string where = obj + ": line " + std::to_string(number);
+    if (t[0] == "v") {
+      if (t.size() < 4) fail(where + ": a vertex needs 3 coordinates");
+      for (size_t i = 1; i < t.size(); ++i) {
+        const auto v = parse_number(t[i]);
+        if (!v) fail(where + ": vertex coordinate '" + t[i] + "' is not a number");
+        if (!std::isfinite(*v) || std::fabs(*v) > 1e30)
+          fail(where + ": vertex coordinate '" + t[i] + "' is not a finite number");
+      }
+      ++vertices;
+    } else if (t[0] == "f") {
+      if (t.size() < 4) fail(where + ": a face needs at least 3 vertices");
+      for (size_t i = 1; i < t.size(); ++i) {
+        const auto index = parse_index(t[i]);
+        if (!index || *index == 0) fail(where + ": bad face vertex '" + t[i] + "'");
+        if (*index < 0 && -*index > (long long)vertices)
+          fail(where + ": face vertex " + t[i] + " reaches before the first vertex (" + std::to_string(vertices) +
+               " defined so far)");
+        if (*index > max_index) max_index = *index, max_index_line = number;
+      }
+      ++faces;
+    } else if (t[0] == "mtllib") {
+      for (size_t i = 1; i < t.size(); ++i) precheck_mtl(file.parent_path() / t[i]);
+    }
+  }
+  if (max_index > (long long)vertices)
+    fail(obj + ": line " + std::to_string(max_index_line) + ": face references vertex " + std::to_string(max_index) +
+         " but the file has only " + std::to_string(vertices));
+  if (faces == 0) fail(obj + ": empty mesh: the file has no faces");
+}
+
 }  // namespace
 
 void append_obj(Scene& scene, const MeshDesc& mesh) {
@@ -60,6 +165,7 @@ void append_obj(Scene& scene, const MeshDesc& mesh) {
   config.triangulate = true;
   config.vertex_color = false;
   config.mtl_search_path = mesh.path.parent_path().string();
+  precheck_obj(mesh.path, obj);
   tinyobj::ObjReader reader;
   if (!reader.ParseFromFile(obj, config)) {
     std::string err = reader.Error();
@@ -112,8 +218,11 @@ void append_obj(Scene& scene, const MeshDesc& mesh) {
   const uint32_t vertex_base = uint32_t(scene.positions.size());
   for (size_t v = 0; v < vertex_count; ++v) {
     const Vec3 p = mesh.transform.apply_point({attrib.vertices[3 * v], attrib.vertices[3 * v + 1], attrib.vertices[3 * v + 2]});
+    if (!is_finite(p) || std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)}) > 1e30f)
+      fail(obj + ": vertex " + std::to_string(v + 1) + " is out of range after the mesh transform");
     scene.positions.push_back(p);
   }
+  const size_t triangles_before = scene.triangle_count(), skipped_before = scene.report.degenerate_skipped;
   for (const auto& shape : shapes) {
     const auto& idx = shape.mesh.indices;
     for (size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {
@@ -166,6 +275,9 @@ void append_obj(Scene& scene, const MeshDesc& mesh) {
       scene.bounds.extend(c);
     }
   }
+  if (scene.triangle_count() == triangles_before)
+    fail(obj + ": empty mesh: no usable triangles (" +
+         std::to_string(scene.report.degenerate_skipped - skipped_before) + " degenerate ones skipped)");
 }
 
 }  // namespace icr

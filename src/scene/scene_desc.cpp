@@ -20,20 +20,21 @@ using nlohmann::json;
 constexpr int kMaxImageSide = 16384;
 
 // Reads the fields of one JSON object; finish() rejects any field nobody asked for.
+// `where` is the field path of the object ("camera", "meshes[0]"); empty for the top level.
 class ObjectReader {
  public:
   ObjectReader(const json& object, std::string where) : object_(object), where_(std::move(where)) {
-    if (!object_.is_object()) fail(where_ + ": expected an object");
+    if (!object_.is_object()) fail((where_.empty() ? std::string("top level") : where_) + ": expected an object");
   }
   bool has(const char* key) {
     seen_.insert(key);
     return object_.contains(key);
   }
   const json& get(const char* key) {
-    if (!has(key)) fail(where_ + "." + key + ": required field is missing");
+    if (!has(key)) fail(path(key) + ": required field is missing");
     return object_.at(key);
   }
-  std::string path(const char* key) const { return where_ + "." + key; }
+  std::string path(const std::string& key) const { return where_.empty() ? key : where_ + "." + key; }
 
   float number(const char* key, std::optional<float> fallback = std::nullopt) {
     if (fallback && !has(key)) return *fallback;
@@ -43,9 +44,12 @@ class ObjectReader {
     if (!has(key)) return fallback;
     const json& v = object_.at(key);
     if (!v.is_number_integer()) fail(path(key) + ": expected an integer");
-    const auto value = v.get<long long>();
-    if (value < -1000000000LL || value > 1000000000LL) fail(path(key) + ": integer out of range");
-    return int(value);
+    // Unsigned first: a huge unsigned value read as long long would wrap around.
+    const bool in_range = v.is_number_unsigned() ? v.get<unsigned long long>() <= 1000000000ULL
+                                                 : v.get<long long>() >= -1000000000LL &&
+                                                       v.get<long long>() <= 1000000000LL;
+    if (!in_range) fail(path(key) + ": integer out of range");
+    return int(v.get<long long>());
   }
   bool boolean(const char* key, bool fallback) {
     if (!has(key)) return fallback;
@@ -64,13 +68,14 @@ class ObjectReader {
   }
   void finish() const {
     for (const auto& [key, value] : object_.items())
-      if (!seen_.count(key)) fail(where_ + "." + key + ": unknown field");
+      if (!seen_.count(key)) fail(path(key) + ": unknown field");
   }
 
   static float as_number(const json& v, const std::string& where) {
     if (!v.is_number()) fail(where + ": expected a number");
     const double d = v.get<double>();
-    if (!std::isfinite(d) || std::fabs(d) > 1e30) fail(where + ": number is not finite");
+    if (!std::isfinite(d)) fail(where + ": number is not finite");
+    if (std::fabs(d) > 1e30) fail(where + ": number out of range (magnitude above 1e30)");
     return float(d);
   }
   static Vec3 as_vec3(const json& v, const std::string& where) {
@@ -135,7 +140,10 @@ QuadLightDesc read_quad(ObjectReader r) {
   q.edge_v = r.vec3("edge_v");
   q.radiance = r.vec3("radiance");
   require_nonnegative(q.radiance, r.path("radiance"));
-  if (length(cross(q.edge_u, q.edge_v)) <= 0) fail(r.path("edge_u") + ": the quad has zero area");
+  const float area = length(cross(q.edge_u, q.edge_v));
+  if (!(area > 0)) fail(r.path("edge_u") + ": the quad has zero area");
+  if (!std::isfinite(area) || !is_finite(q.corner + q.edge_u + q.edge_v))
+    fail(r.path("edge_u") + ": the quad is too large");
   r.finish();
   return q;
 }
@@ -143,8 +151,10 @@ QuadLightDesc read_quad(ObjectReader r) {
 SunDesc read_sun(ObjectReader r) {
   SunDesc s;
   s.enabled = true;
-  const Vec3 dir = r.vec3("direction");
-  if (length(dir) <= 0) fail(r.path("direction") + ": must not be the zero vector");
+  Vec3 dir = r.vec3("direction");
+  const float largest = std::max(std::fabs(dir.x), std::max(std::fabs(dir.y), std::fabs(dir.z)));
+  if (!(largest > 0)) fail(r.path("direction") + ": must not be the zero vector");
+  dir = dir / largest;  // so that squaring cannot overflow
   s.direction = normalize(dir);
   s.angular_radius_deg = r.number("angular_radius_deg", 0.27f);
   if (!(s.angular_radius_deg > 0 && s.angular_radius_deg < 45))
@@ -173,6 +183,7 @@ RenderSettings read_render(ObjectReader r) {
   s.min_spacing_px = r.number("min_spacing", s.min_spacing_px);
   s.max_spacing_px = r.number("max_spacing", s.max_spacing_px);
   s.overture = r.boolean("overture", s.overture);
+  s.gradients = r.boolean("gradients", s.gradients);
   s.path_spp = r.integer("path_spp", s.path_spp);
   r.finish();
   return s;
@@ -197,12 +208,17 @@ Vec3 Transform::apply_normal(Vec3 n) const {
 }
 
 void validate_camera(const CameraDesc& c, const std::string& where) {
-  if (!(c.vfov_deg > 0 && c.vfov_deg < 180)) fail(where + ".fov: field of view must be in (0, 180) degrees");
-  if (c.width <= 0 || c.height <= 0) fail(where + ": width and height must be positive");
-  if (c.width > kMaxImageSide || c.height > kMaxImageSide)
-    fail(where + ": image larger than " + std::to_string(kMaxImageSide) + " pixels on a side");
+  if (!(c.vfov_deg > 0 && c.vfov_deg < 180))
+    fail(where + ".fov: field of view must be in (0, 180) degrees, got " + std::to_string(c.vfov_deg));
+  // Checked before anything is allocated for the image.
+  if (c.width < 1 || c.width > kMaxImageSide)
+    fail(where + ".width: must be in [1, " + std::to_string(kMaxImageSide) + "] pixels, got " + std::to_string(c.width));
+  if (c.height < 1 || c.height > kMaxImageSide)
+    fail(where + ".height: must be in [1, " + std::to_string(kMaxImageSide) + "] pixels, got " + std::to_string(c.height));
   const Vec3 forward = c.look_at - c.eye;
-  if (length(forward) <= 0) fail(where + ": eye and look_at coincide");
+  if (!is_finite(forward) || !std::isfinite(length(forward))) fail(where + ".look_at: too far from eye");
+  if (length(forward) <= 0) fail(where + ".look_at: eye and look_at coincide");
+  if (!std::isfinite(length(c.up))) fail(where + ".up: too long");
   if (length(cross(forward, c.up)) <= 1e-6f * length(forward) * length(c.up))
     fail(where + ".up: parallel to the view direction (or zero)");
 }
@@ -219,21 +235,117 @@ void validate_render_settings(const RenderSettings& s, const std::string& where)
   if (s.path_spp < 1 || s.path_spp > 1 << 20) fail(where + ".path_spp: must be in [1, 1048576]");
 }
 
-SceneDesc parse_scene_desc(const std::string& text, const std::filesystem::path& name,
-                           const AssetPaths& assets) {
-  const std::string where = name.filename().string();
+namespace {
+
+// 1-based line and column of byte `offset` in `text`.
+std::string line_column(const std::string& text, size_t offset) {
+  offset = std::min(offset, text.size());
+  size_t line = 1, line_start = 0;
+  for (size_t i = 0; i < offset; ++i)
+    if (text[i] == '\n') ++line, line_start = i + 1;
+  return "line " + std::to_string(line) + ", column " + std::to_string(offset - line_start + 1);
+}
+
+// A first pass over the text that only checks it: syntax errors, numbers that overflow a double
+// (JSON has no NaN or infinity, but 1e999 parses) and duplicate keys (which nlohmann::json would
+// silently collapse), each with its line and the field path it occurs in.
+class CheckingSax : public nlohmann::json_sax<json> {
+ public:
+  explicit CheckingSax(const std::string& text) : text_(text) {}
+  std::string problem;  // empty while the text is fine
+
+  bool null() override { return value(); }
+  bool boolean(bool) override { return value(); }
+  bool number_integer(number_integer_t) override { return value(); }
+  bool number_unsigned(number_unsigned_t) override { return value(); }
+  bool number_float(number_float_t v, const string_t& token) override {
+    if (!std::isfinite(v)) {
+      problem = where() + ": number " + token + " is out of range";
+      return false;
+    }
+    return value();
+  }
+  bool string(string_t&) override { return value(); }
+  bool binary(binary_t&) override { return value(); }
+  bool start_object(std::size_t) override {
+    frames_.push_back({false, 0, {}, {}});
+    return true;
+  }
+  bool key(string_t& k) override {
+    Frame& f = frames_.back();
+    f.key = k;
+    if (!f.keys.insert(k).second) {
+      problem = where() + ": duplicate field";
+      return false;
+    }
+    return true;
+  }
+  bool end_object() override {
+    frames_.pop_back();
+    return value();
+  }
+  bool start_array(std::size_t) override {
+    frames_.push_back({true, 0, {}, {}});
+    return true;
+  }
+  bool end_array() override {
+    frames_.pop_back();
+    return value();
+  }
+  bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& ex) override {
+    std::string what = ex.what();
+    if (ex.id == 406) {  // number overflow: no position in nlohmann's message
+      const auto q = what.find('\'');
+      const std::string token = q == std::string::npos ? "" : what.substr(q);
+      problem = line_column(text_, position == 0 ? 0 : position - 1) + ": " + where() + ": number " + token +
+                " is out of range";
+      return false;
+    }
+    // "[json.exception.parse_error.101] parse error at line 3, column 5: syntax error ..."
+    const auto at = what.find(" at line ");
+    what = at != std::string::npos ? what.substr(at + 4) : line_column(text_, position) + ": " + what;
+    const std::string near = where();
+    problem = "malformed JSON at " + what + (near.empty() ? "" : " (in " + near + ")");
+    return false;
+  }
+
+ private:
+  struct Frame {
+    bool array;
+    size_t index;
+    std::string key;
+    std::set<std::string> keys;
+  };
+  bool value() {
+    if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+    return true;
+  }
+  std::string where() const {
+    std::string path;
+    for (const Frame& f : frames_) {
+      if (f.array) path += "[" + std::to_string(f.index) + "]";
+      else if (!f.key.empty() || !f.keys.empty()) path += (path.empty() ? "" : ".") + f.key;
+    }
+    return path.empty() ? std::string("top level") : path;
+  }
+  const std::string& text_;
+  std::vector<Frame> frames_;
+};
+
+SceneDesc parse_checked(const std::string& text, const std::filesystem::path& name, const AssetPaths& assets) {
+  CheckingSax checker(text);
+  if (!json::sax_parse(text, &checker) && checker.problem.empty()) fail("malformed JSON");
+  if (!checker.problem.empty()) fail(checker.problem);
   json root;
   try {
     root = json::parse(text);
-  } catch (const json::parse_error& e) {
-    std::string what = e.what();
-    const auto pos = what.find("parse error");
-    fail(name.string() + ": malformed JSON: " + (pos == std::string::npos ? what : what.substr(pos)));
+  } catch (const json::exception& e) {  // the check above should have caught it
+    fail(std::string("malformed JSON: ") + e.what());
   }
   SceneDesc scene;
   scene.file = name;
   const auto scene_dir = name.parent_path().empty() ? std::filesystem::path(".") : name.parent_path();
-  ObjectReader r(root, where);
+  ObjectReader r(root, "");
   scene.camera = read_camera(ObjectReader(r.get("camera"), r.path("camera")));
   validate_camera(scene.camera, r.path("camera"));
 
@@ -261,9 +373,23 @@ SceneDesc parse_scene_desc(const std::string& text, const std::filesystem::path&
   return scene;
 }
 
+}  // namespace
+
+SceneDesc parse_scene_desc(const std::string& text, const std::filesystem::path& name,
+                           const AssetPaths& assets) {
+  // Every message becomes "FILE: [line L, column C: ]field.path: problem".
+  try {
+    return parse_checked(text, name, assets);
+  } catch (const InputError& e) {
+    fail(name.string() + ": " + e.what());
+  }
+}
+
 SceneDesc load_scene_desc(const std::filesystem::path& file, const AssetPaths& assets) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) fail(file.string() + ": scene file not found");
+  if (std::filesystem::is_directory(file, ec)) fail(file.string() + ": is a folder, not a scene file");
+  if (!std::filesystem::exists(file, ec)) fail(file.string() + ": scene file not found");
+  if (!std::filesystem::is_regular_file(file, ec)) fail(file.string() + ": not a regular file");
   std::ifstream in(file, std::ios::binary);
   if (!in) fail(file.string() + ": cannot open scene file");
   std::stringstream text;

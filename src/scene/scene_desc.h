@@ -46,15 +46,16 @@ enum class GiMode { none, ic, path };
 
 // Render settings: defaults here, overridden by the scene file's "render" block, then the CLI.
 struct RenderSettings {
-  int spp = 4;                    // camera samples per pixel (a square number is best)
+  int spp = 9;                    // camera samples per pixel (a square number is best)
   int light_samples = 1;          // area-light samples per camera sample
   GiMode gi = GiMode::ic;
   int bounces = 1;
   int rays_per_record = 512;
-  float accuracy = 0.2f;          // Ward's a
+  float accuracy = 0.25f;         // Ward's a
   float min_spacing_px = 1.5f;    // influence radius clamp, in image pixels
   float max_spacing_px = 20.0f;
   bool overture = true;
+  bool gradients = true;          // false: interpolate without gradients (for comparisons)
   int path_spp = 64;              // samples per pixel for --gi path
   uint32_t seed = 0;              // varies every random stream (independent renders of one scene)
 };

@@ -17,27 +17,43 @@ float linear_to_srgb(float c) {
   return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
 }
 
+namespace {
+constexpr int kMaxTextureSide = 16384;
+constexpr size_t kMaxTexels = size_t(1) << 26;  // 8192 x 8192: 768 MiB as linear RGB floats
+constexpr int kStripRows = 64;
+}  // namespace
+
 Texture Texture::load(const std::filesystem::path& path, const std::string& referrer) {
-  auto input = OIIO::ImageInput::open(path.string());
-  if (!input) fail(referrer + ": cannot read texture " + path.string() + ": " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = input->spec();
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.width > 32768 || spec.height > 32768)
-    fail(referrer + ": texture " + path.string() + " has unusable size");
-  const int channels = spec.nchannels;
-  std::vector<float> raw(size_t(spec.width) * size_t(spec.height) * size_t(channels));
-  if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, raw.data()))
-    fail(referrer + ": cannot decode texture " + path.string() + ": " + input->geterror());
+  const std::string name = path.string();
+  QuietStderr quiet;  // libpng prints to stderr as well as reporting through OpenImageIO
+  auto input = OIIO::ImageInput::open(name);
+  if (!input) fail(referrer + ": cannot read texture " + name + ": " + OIIO::geterror());
+  const OIIO::ImageSpec spec = input->spec();
+  // The header can claim anything: refuse absurd sizes before allocating for them.
+  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.depth > 1 || spec.width > kMaxTextureSide ||
+      spec.height > kMaxTextureSide || size_t(spec.width) * size_t(spec.height) > kMaxTexels)
+    fail(referrer + ": texture " + name + " has an unusable size (" + std::to_string(spec.width) + "x" +
+         std::to_string(spec.height) + ", " + std::to_string(spec.nchannels) + " channels)");
+  const int channels = std::min(spec.nchannels, 3);
   const bool encoded = spec.format.basetype == OIIO::TypeDesc::UINT8 ||
                        spec.format.basetype == OIIO::TypeDesc::UINT16;
   Texture tex;
   tex.width_ = spec.width;
   tex.height_ = spec.height;
-  tex.pixels_.resize(size_t(spec.width) * size_t(spec.height));
-  for (size_t i = 0; i < tex.pixels_.size(); ++i) {
-    const float* p = &raw[i * size_t(channels)];
-    Vec3 c = channels >= 3 ? Vec3(p[0], p[1], p[2]) : Vec3(p[0]);
-    if (encoded) c = {srgb_to_linear(c.x), srgb_to_linear(c.y), srgb_to_linear(c.z)};
-    tex.pixels_[i] = c;
+  // In strips, growing as they decode, so a truncated file fails before the full allocation.
+  std::vector<float> raw;
+  for (int y0 = 0; y0 < spec.height; y0 += kStripRows) {
+    const int y1 = std::min(spec.height, y0 + kStripRows);
+    raw.assign(size_t(y1 - y0) * size_t(spec.width) * size_t(channels), 0.0f);
+    if (!input->read_scanlines(0, 0, spec.y + y0, spec.y + y1, 0, 0, channels, OIIO::TypeDesc::FLOAT, raw.data()))
+      fail(referrer + ": cannot decode texture " + name + ": " + input->geterror());
+    for (size_t i = 0; i < raw.size() / size_t(channels); ++i) {
+      const float* p = &raw[i * size_t(channels)];
+      Vec3 c = channels >= 3 ? Vec3(p[0], p[1], p[2]) : Vec3(p[0]);
+      if (encoded) c = {srgb_to_linear(c.x), srgb_to_linear(c.y), srgb_to_linear(c.z)};
+      if (!is_finite(c)) c = Vec3(0);  // NaN or infinite texels in float images would poison the render
+      tex.pixels_.push_back(vmax(c, Vec3(0)));
+    }
   }
   return tex;
 }

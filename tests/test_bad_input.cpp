@@ -1,0 +1,342 @@
+/*
+ * test_bad_input.cpp: bad input to the real icrender binary. Each row of the table writes a few
+ * files into a fresh folder, runs `icrender render ...` and checks the rule for bad input: a
+ * non-zero exit that is not a signal, exactly one output line "icrender: error: ..." naming the
+ * culprit (file, line, field or option), and nothing written (no image, no --stats file, no
+ * temporary file: the folder holds exactly what the row put there).
+ * Two rows that are not errors follow: degenerate triangles are skipped and counted, and a
+ * scene without light renders black with a warning.
+ */
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <fstream>
+#include <random>
+#include <set>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "render/film.h"
+#include "render/image_io.h"
+#include "support.h"
+
+namespace {
+namespace fs = std::filesystem;
+using icr::test::run_cli;
+using icr::test::TempDir;
+
+using Files = std::vector<std::pair<std::string, std::string>>;
+
+const std::string kFolder = "<folder>";  // file contents that make a folder instead of a file
+
+// A valid floor quad (normal +y) and a scene around it, lit by a quad facing down.
+const std::string kQuadVertices = "v -1 0 -1\nv 1 0 -1\nv 1 0 1\nv -1 0 1\n";
+const std::string kGoodObj = kQuadVertices + "f 1 3 2\nf 1 4 3\n";
+const std::string kCamera = R"("eye": [0,1,3], "look_at": [0,1,0], "fov": 40, "width": 64, "height": 48)";
+const std::string kMeshes = R"("meshes": [{"file": "m.obj"}])";
+const std::string kLight =
+    R"("quad_lights": [{"corner": [-0.5,1.9,-0.5], "edge_u": [1,0,0], "edge_v": [0,0,1], "radiance": [10,10,10]}])";
+
+std::string scene(const std::string& camera_fields = kCamera, const std::string& rest = kMeshes + ", " + kLight) {
+  return "{\"camera\": {" + camera_fields + "}, " + rest + "}\n";
+}
+// The good scene with the camera's field `key` given `value` instead.
+std::string camera_with(const std::string& key, const std::string& value) {
+  std::string fields = kCamera;
+  const std::string quoted = "\"" + key + "\": ";
+  const auto at = fields.find(quoted);
+  if (at == std::string::npos) return scene(fields + ", " + quoted + value);
+  const auto begin = at + quoted.size();
+  auto end = begin;
+  for (int depth = 0; end < fields.size() && (depth > 0 || (fields[end] != ',')); ++end) {
+    if (fields[end] == '[') ++depth;
+    if (fields[end] == ']') --depth;
+  }
+  return scene(fields.substr(0, begin) + value + fields.substr(end));
+}
+std::string camera_without(const std::string& key) {
+  std::string fields = kCamera;
+  const auto at = fields.find("\"" + key + "\": ");
+  auto end = fields.find(", \"", at);
+  fields.erase(at, end == std::string::npos ? std::string::npos : end + 2 - at);
+  return scene(fields);
+}
+// An OBJ with material library `mtl` whose faces use material `use`.
+std::string obj_with_material(const std::string& mtl, const std::string& use) {
+  return "mtllib " + mtl + "\n" + kQuadVertices + "vt 0 0\nvt 1 0\nvt 1 1\nusemtl " + use +
+         "\nf 1/1 3/3 2/2\nf 1/1 4/3 3/3\n";
+}
+
+// --- PNG files made in code: a small valid one, and the same cut short. ---
+
+uint32_t crc32(const std::string& bytes) {
+  uint32_t crc = 0xffffffffu;
+  for (const unsigned char b : bytes) {
+    crc ^= b;
+    for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1u)));
+  }
+  return ~crc;
+}
+std::string be32(uint32_t v) {
+  return {char(v >> 24), char(v >> 16), char(v >> 8), char(v)};
+}
+std::string png_chunk(const std::string& type, const std::string& data) {
+  return be32(uint32_t(data.size())) + type + data + be32(crc32(type + data));
+}
+// A PNG header claiming a huge RGBA image, followed by a few bytes of nonsense data.
+std::string huge_png_header() {
+  const std::string ihdr = be32(30000) + be32(30000) + std::string{8, 6, 0, 0, 0};
+  return "\x89PNG\r\n\x1a\n" + png_chunk("IHDR", ihdr) + png_chunk("IDAT", "garbage") + png_chunk("IEND", "");
+}
+// A 128x128 noise PNG written with the renderer's own writer, cut to half its length.
+std::string truncated_png() {
+  TempDir dir;
+  icr::Film film(128, 128);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(0, 1);
+  for (auto& p : film.pixels) p = icr::Vec3(u(rng), u(rng), u(rng));
+  const auto path = dir.path() / "noise.png";
+  icr::write_image(path, film);
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream bytes;
+  bytes << in.rdbuf();
+  const std::string png = bytes.str();
+  return png.substr(0, png.size() / 2);
+}
+std::string garbage_bytes() {
+  std::string bytes;
+  std::mt19937 rng(3);
+  for (int i = 0; i < 600; ++i) bytes.push_back(char(rng() & 0xff));
+  return bytes;
+}
+
+struct Case {
+  std::string name;
+  Files files;         // written over the defaults (scene.json and m.obj, both good)
+  std::string args;    // "{d}" stands for the folder; empty for the default command line
+  std::string extra;   // appended to the command line
+  std::string expect;  // a substring of the error line
+};
+
+const std::string kDefaultArgs = "render {d}/scene.json -o {d}/out.png --stats {d}/stats.json";
+
+std::vector<Case> cases() {
+  const std::string c = kCamera;
+  return {
+      // --- The scene file itself ---
+      {"scene_missing", {}, "render {d}/nope.json -o {d}/out.png --stats {d}/stats.json", "", "nope.json: scene file not found"},
+      {"scene_is_folder", {{"scene.json", kFolder}}, "", "", "scene.json: is a folder"},
+      {"scene_in_missing_folder", {}, "render {d}/nodir/scene.json -o {d}/out.png", "", "nodir/scene.json"},
+      {"malformed_json", {{"scene.json", "{\n  \"camera\": {\n    \"eye\": [0,1,3]\n    \"fov\": 40\n  }\n}\n"}}, "", "",
+       "scene.json: malformed JSON at line 4"},
+      {"trailing_comma", {{"scene.json", "{\"camera\": {" + c + "},\n" + kMeshes + ",\n}\n"}}, "", "", "malformed JSON at line 3"},
+      {"empty_scene_file", {{"scene.json", ""}}, "", "", "scene.json: malformed JSON"},
+      {"scene_not_an_object", {{"scene.json", "[1, 2]"}}, "", "", "scene.json: top level: expected an object"},
+      {"binary_scene", {{"scene.json", garbage_bytes()}}, "", "", "scene.json: malformed JSON"},
+      // --- Required fields ---
+      {"missing_camera", {{"scene.json", "{" + kMeshes + ", " + kLight + "}"}}, "", "", "scene.json: camera: required field is missing"},
+      {"missing_camera_eye", {{"scene.json", camera_without("eye")}}, "", "", "scene.json: camera.eye: required field is missing"},
+      {"missing_camera_look_at", {{"scene.json", camera_without("look_at")}}, "", "", "camera.look_at: required field is missing"},
+      {"missing_camera_fov", {{"scene.json", camera_without("fov")}}, "", "", "camera.fov: required field is missing"},
+      {"missing_meshes", {{"scene.json", scene(c, kLight)}}, "", "", "scene.json: meshes: required field is missing"},
+      {"missing_mesh_file", {{"scene.json", scene(c, R"("meshes": [{"transform": {}}])")}}, "", "", "meshes[0].file: required field is missing"},
+      {"empty_meshes", {{"scene.json", scene(c, R"("meshes": [])")}}, "", "", "meshes: expected a non-empty array"},
+      // --- Wrong types ---
+      {"string_for_number", {{"scene.json", camera_with("fov", "\"wide\"")}}, "", "", "camera.fov: expected a number"},
+      {"number_for_array", {{"scene.json", camera_with("eye", "5")}}, "", "", "camera.eye: expected an array of 3 numbers"},
+      {"vec3_of_two", {{"scene.json", camera_with("look_at", "[0, 1]")}}, "", "", "camera.look_at: expected an array of 3 numbers"},
+      {"string_in_vec3", {{"scene.json", camera_with("eye", "[0, \"1\", 3]")}}, "", "", "camera.eye[1]: expected a number"},
+      {"float_for_width", {{"scene.json", camera_with("width", "64.5")}}, "", "", "camera.width: expected an integer"},
+      {"number_for_file", {{"scene.json", scene(c, R"("meshes": [{"file": 3}])")}}, "", "", "meshes[0].file: expected a string"},
+      {"object_for_meshes", {{"scene.json", scene(c, R"("meshes": {"file": "m.obj"})")}}, "", "", "meshes: expected a non-empty array"},
+      // --- Unknown and duplicate fields ---
+      {"unknown_top_level", {{"scene.json", scene(c, kMeshes + ", " + kLight + R"(, "frobs": 1)")}}, "", "", "scene.json: frobs: unknown field"},
+      {"unknown_in_camera", {{"scene.json", camera_with("zoom", "2")}}, "", "", "camera.zoom: unknown field"},
+      {"unknown_in_mesh", {{"scene.json", scene(c, R"("meshes": [{"file": "m.obj", "scale": 2}])")}}, "", "", "meshes[0].scale: unknown field"},
+      {"unknown_in_light", {{"scene.json", scene(c, kMeshes + R"(, "quad_lights": [{"corner": [0,1,0], "edge_u": [1,0,0], "edge_v": [0,0,1], "radiance": [1,1,1], "power": 5}])")}},
+       "", "", "quad_lights[0].power: unknown field"},
+      {"duplicate_field", {{"scene.json", scene(c + R"(, "fov": 50)")}}, "", "", "camera.fov: duplicate field"},
+      // --- Numbers that overflow ---
+      {"overflow_fov", {{"scene.json", camera_with("fov", "1e999")}}, "", "", "camera.fov: number '1e999' is out of range"},
+      {"overflow_in_vec3", {{"scene.json", camera_with("eye", "[0, -1e999, 3]")}}, "", "", "camera.eye[1]: number"},
+      {"overflow_float", {{"scene.json", camera_with("eye", "[0, 1e38, 3]")}}, "", "", "camera.eye[1]: number out of range"},
+      {"overflow_integer", {{"scene.json", camera_with("width", "123456789012345678901234567890")}}, "", "", "camera.width"},
+      {"huge_unsigned_width", {{"scene.json", camera_with("width", "18446744073709551615")}}, "", "", "camera.width: integer out of range"},
+      // --- Image size and field of view ---
+      {"width_zero", {{"scene.json", camera_with("width", "0")}}, "", "", "camera.width: must be in [1, 16384]"},
+      {"height_negative", {{"scene.json", camera_with("height", "-5")}}, "", "", "camera.height: must be in [1, 16384]"},
+      {"width_absurd", {{"scene.json", camera_with("width", "100000")}}, "", "", "camera.width: must be in [1, 16384]"},
+      {"cli_width_zero", {}, "", "--width 0", "--width: 0 is out of range"},
+      {"cli_width_absurd", {}, "", "--width 1000000", "--width: 1000000 is out of range"},
+      {"cli_height_text", {}, "", "--height tall", "--height: 'tall' is not an integer"},
+      {"fov_zero", {{"scene.json", camera_with("fov", "0")}}, "", "", "camera.fov: field of view must be in (0, 180)"},
+      {"fov_180", {{"scene.json", camera_with("fov", "180")}}, "", "", "camera.fov: field of view must be in (0, 180)"},
+      {"fov_negative", {{"scene.json", camera_with("fov", "-10")}}, "", "", "camera.fov: field of view must be in (0, 180)"},
+      {"eye_is_look_at", {{"scene.json", camera_with("look_at", "[0,1,3]")}}, "", "", "camera.look_at: eye and look_at coincide"},
+      // --- Meshes ---
+      {"mesh_missing", {{"scene.json", scene(c, R"("meshes": [{"file": "nope.obj"}], )" + kLight)}}, "", "", "meshes[0].file: 'nope.obj' not found"},
+      {"mesh_is_folder", {{"m.obj", kFolder}}, "", "", "meshes[0].file: 'm.obj' not found"},
+      {"mtllib_missing", {{"m.obj", obj_with_material("nope.mtl", "white")}}, "", "", "nope.mtl"},
+      {"mtllib_is_folder", {{"m.obj", obj_with_material("lib.mtl", "white")}, {"lib.mtl", kFolder}}, "", "", "lib.mtl: material library is a folder"},
+      {"usemtl_unknown", {{"m.obj", obj_with_material("m.mtl", "zzz")}, {"m.mtl", "newmtl white\nKd 0.8 0.8 0.8\n"}}, "", "", "m.obj: material [ 'zzz' ] not found"},
+      {"mtl_nan_kd", {{"m.obj", obj_with_material("m.mtl", "white")}, {"m.mtl", "newmtl white\nKd nan 0.8 0.8\n"}}, "", "", "m.mtl: line 2: Kd: 'nan'"},
+      {"texture_missing", {{"m.obj", obj_with_material("m.mtl", "white")}, {"m.mtl", "newmtl white\nKd 0.8 0.8 0.8\nmap_Kd nope.png\n"}}, "", "",
+       "texture not found"},
+      {"texture_not_an_image", {{"m.obj", obj_with_material("m.mtl", "white")}, {"m.mtl", "newmtl white\nKd 0.8 0.8 0.8\nmap_Kd bad.png\n"}, {"bad.png", garbage_bytes()}},
+       "", "", "cannot read texture"},
+      {"texture_truncated", {{"m.obj", obj_with_material("m.mtl", "white")}, {"m.mtl", "newmtl white\nKd 0.8 0.8 0.8\nmap_Kd cut.png\n"}, {"cut.png", truncated_png()}},
+       "", "", "cut.png"},
+      {"texture_absurd_size", {{"m.obj", obj_with_material("m.mtl", "white")}, {"m.mtl", "newmtl white\nKd 0.8 0.8 0.8\nmap_Kd huge.png\n"}, {"huge.png", huge_png_header()}},
+       "", "", "huge.png has an unusable size (30000x30000"},
+      {"face_index_out_of_range", {{"m.obj", kQuadVertices + "f 1 3 2\nf 1 4 9\n"}}, "", "", "m.obj: line 6: face references vertex 9 but the file has only 4"},
+      {"face_negative_index_out_of_range", {{"m.obj", kQuadVertices + "f -1 -2 -9\n"}}, "", "", "m.obj: line 5: face vertex -9"},
+      {"face_index_zero", {{"m.obj", kQuadVertices + "f 0 1 2\n"}}, "", "", "m.obj: line 5: bad face vertex '0'"},
+      {"face_of_two_vertices", {{"m.obj", kQuadVertices + "f 1 3 2\nf 1 2\n"}}, "", "", "m.obj: line 6: a face needs at least 3 vertices"},
+      {"face_normal_out_of_range", {{"m.obj", kQuadVertices + "vn 0 1 0\nf 1//1 3//1 2//7\n"}}, "", "", "m.obj"},
+      {"vertex_nan", {{"m.obj", "v nan 0 -1\n" + kQuadVertices.substr(kQuadVertices.find('\n') + 1) + "f 1 3 2\n"}}, "", "",
+       "m.obj: line 1: vertex coordinate 'nan' is not a finite number"},
+      {"vertex_inf", {{"m.obj", kQuadVertices + "v 0 inf 0\nf 1 3 2\n"}}, "", "", "m.obj: line 5: vertex coordinate 'inf' is not a finite number"},
+      {"vertex_overflow", {{"m.obj", kQuadVertices + "v 0 0 1e999\nf 1 3 2\n"}}, "", "", "m.obj: line 5: vertex coordinate '1e999'"},
+      {"vertex_not_a_number", {{"m.obj", kQuadVertices + "v 0 abc 0\nf 1 3 2\n"}}, "", "", "m.obj: line 5: vertex coordinate 'abc' is not a number"},
+      {"vertex_two_coordinates", {{"m.obj", kQuadVertices + "v 0 1\nf 1 3 2\n"}}, "", "", "m.obj: line 5: a vertex needs 3 coordinates"},
+      {"obj_empty", {{"m.obj", ""}}, "", "", "m.obj: empty mesh"},
+      {"obj_only_comments", {{"m.obj", "# exported by nothing\n\n# still nothing\n"}}, "", "", "m.obj: empty mesh"},
+      {"obj_vertices_no_faces", {{"m.obj", kQuadVertices + "l 1 2\n"}}, "", "", "m.obj: empty mesh"},
+      {"obj_only_degenerate", {{"m.obj", kQuadVertices + "f 1 1 2\nf 3 3 3\n"}}, "", "", "m.obj: empty mesh: no usable triangles (2 degenerate"},
+      {"second_mesh_empty", {{"scene.json", scene(c, R"("meshes": [{"file": "m.obj"}, {"file": "e.obj"}], )" + kLight)}, {"e.obj", "# nothing\n"}},
+       "", "", "e.obj: empty mesh"},
+      // --- Command-line options ---
+      {"threads_zero", {}, "", "--threads 0", "--threads: 0 is out of range"},
+      {"threads_text", {}, "", "--threads abc", "--threads: 'abc' is not an integer"},
+      {"threads_huge", {}, "", "--threads 99999999999999999999", "--threads"},
+      {"cache_unknown", {}, "", "--cache xyz", "--cache"},
+      {"gi_unknown", {}, "", "--gi xyz", "--gi"},
+      {"accuracy_nan", {}, "", "--accuracy nan", "--accuracy: 'nan' is not a finite number"},
+      {"accuracy_negative", {}, "", "--accuracy -1", "--accuracy: -1 is out of range"},
+      {"spp_zero", {}, "", "--spp 0", "--spp: 0 is out of range"},
+      {"spp_missing_value", {}, "", "--spp", "--spp"},
+      {"unknown_option", {}, "", "--frobnicate", "--frobnicate"},
+      {"unknown_command", {}, "frobnicate {d}/scene.json -o {d}/out.png", "", "unknown command 'frobnicate'"},
+      {"no_output", {}, "render {d}/scene.json --stats {d}/stats.json", "", "--output is required"},
+      {"spacing_inverted", {}, "", "--min-spacing 50 --max-spacing 10", "--min-spacing/--max-spacing"},
+      {"tra_with_threads", {}, "", "--cache tra --threads 2", "--cache tra"},
+      {"output_jpg", {}, "render {d}/scene.json -o {d}/out.jpg --stats {d}/stats.json", "", "out.jpg: unsupported image format '.jpg'"},
+      {"output_txt", {}, "render {d}/scene.json -o {d}/out.txt --stats {d}/stats.json", "", "out.txt: unsupported image format '.txt'"},
+      {"output_no_extension", {}, "render {d}/scene.json -o {d}/out --stats {d}/stats.json", "", "unsupported image format"},
+      {"output_folder_missing", {}, "render {d}/scene.json -o {d}/nodir/out.png --stats {d}/stats.json", "", "nodir does not exist"},
+      {"output_is_folder", {{"out.png", kFolder}}, "", "", "out.png: exists and is not a regular file"},
+      {"stats_folder_missing", {}, "render {d}/scene.json -o {d}/out.png --stats {d}/nodir/stats.json", "", "--stats"},
+      {"stats_is_output", {}, "render {d}/scene.json -o {d}/out.png --stats {d}/out.png", "", "--stats"},
+  };
+}
+
+std::string substitute(std::string text, const std::string& dir) {
+  for (size_t at; (at = text.find("{d}")) != std::string::npos;) text.replace(at, 3, dir);
+  return text;
+}
+
+void write_files(const TempDir& dir, const Files& files) {
+  for (const auto& [name, text] : files) {
+    std::error_code ec;
+    fs::remove_all(dir.path() / name, ec);
+    if (text == kFolder) fs::create_directories(dir.path() / name / "inside");
+    else dir.write(name, text);
+  }
+}
+
+// Every path under `dir`, relative, folders included.
+std::set<std::string> listing(const fs::path& dir) {
+  std::set<std::string> names;
+  for (const auto& entry : fs::recursive_directory_iterator(dir)) names.insert(fs::relative(entry.path(), dir).string());
+  return names;
+}
+
+class BadInput : public testing::TestWithParam<Case> {};
+
+TEST_P(BadInput, OneLineErrorAndNothingWritten) {
+  const Case& row = GetParam();
+  TempDir dir;
+  write_files(dir, {{"scene.json", scene()}, {"m.obj", kGoodObj}});
+  write_files(dir, row.files);
+  const auto before = listing(dir.path());
+  const std::string args = substitute((row.args.empty() ? kDefaultArgs : row.args) + " " + row.extra, dir.path().string());
+  const auto result = run_cli(args);
+  SCOPED_TRACE("icrender " + args + "\n--- output:\n" + result.output);
+
+  EXPECT_NE(result.exit_code, 0);
+  EXPECT_LT(result.exit_code, 128) << "killed by a signal";
+  std::string line = result.output;
+  ASSERT_FALSE(line.empty()) << "no message";
+  EXPECT_EQ(line.back(), '\n');
+  if (line.back() == '\n') line.pop_back();
+  EXPECT_EQ(line.find('\n'), std::string::npos) << "more than one line";
+  EXPECT_EQ(line.rfind("icrender: error: ", 0), 0u);
+  EXPECT_NE(line.find(row.expect), std::string::npos) << "expected the message to contain: " << row.expect;
+  EXPECT_EQ(listing(dir.path()), before) << "something was written or removed";
+}
+
+INSTANTIATE_TEST_SUITE_P(Table, BadInput, testing::ValuesIn(cases()),
+                         [](const testing::TestParamInfo<Case>& info) { return info.param.name; });
+
+// --- Not errors ---
+
+TEST(BadInputNotErrors, DegenerateTrianglesAreSkippedAndCounted) {
+  TempDir dir;
+  // Two good triangles; a face with two identical vertices, one with all three identical, and a
+  // zero-area face of three distinct collinear vertices.
+  const std::string obj = kQuadVertices + "v -1 0 0\nv 0 0 0\nv 1 0 0\n" +
+                          "f 1 3 2\nf 1 4 3\nf 1 1 2\nf 3 3 3\nf 5 6 7\n";
+  write_files(dir, {{"scene.json", scene()}, {"m.obj", obj}});
+  const auto d = dir.path().string();
+  const auto result = run_cli("render " + d + "/scene.json -o " + d + "/out.png --stats " + d + "/stats.json --quiet");
+  SCOPED_TRACE(result.output);
+  ASSERT_EQ(result.exit_code, 0);
+  EXPECT_TRUE(fs::is_regular_file(dir.path() / "out.png"));
+  std::ifstream in(dir.path() / "stats.json");
+  ASSERT_TRUE(in);
+  const auto stats = nlohmann::json::parse(in);
+  EXPECT_EQ(stats["scene"]["degenerate_skipped"].get<int>(), 3);
+  EXPECT_EQ(stats["scene"]["triangles"].get<int>(), 2 + 2);  // two floor triangles, two for the light
+  // Without --quiet the count is noted.
+  const auto noisy = run_cli("render " + d + "/scene.json -o " + d + "/out2.png");
+  EXPECT_EQ(noisy.exit_code, 0);
+  EXPECT_NE(noisy.output.find("skipped 3 degenerate triangles"), std::string::npos) << noisy.output;
+}
+
+TEST(BadInputNotErrors, NoLightGivesWarningAndBlackImage) {
+  TempDir dir;
+  write_files(dir, {{"scene.json", scene(kCamera, kMeshes)}, {"m.obj", kGoodObj}});
+  const auto d = dir.path().string();
+  const auto result = run_cli("render " + d + "/scene.json -o " + d + "/out.exr --quiet");
+  SCOPED_TRACE(result.output);
+  ASSERT_EQ(result.exit_code, 0);
+  std::string line = result.output;
+  if (!line.empty() && line.back() == '\n') line.pop_back();
+  EXPECT_EQ(line.find('\n'), std::string::npos) << "one warning line expected";
+  EXPECT_EQ(line.rfind("icrender: warning: ", 0), 0u);
+  EXPECT_NE(line.find("no light"), std::string::npos);
+  ASSERT_TRUE(fs::is_regular_file(dir.path() / "out.exr"));
+  const icr::Film film = icr::read_image(dir.path() / "out.exr");
+  EXPECT_EQ(film.width, 64);
+  EXPECT_EQ(film.height, 48);
+  for (const auto& p : film.pixels) {
+    ASSERT_EQ(p.x, 0.0f);
+    ASSERT_EQ(p.y, 0.0f);
+    ASSERT_EQ(p.z, 0.0f);
+  }
+}
+
+TEST(BadInputNotErrors, HelpAndVersionExitZero) {
+  for (const std::string args : {"--help", "render --help", "--version"}) {
+    const auto result = run_cli(args);
+    EXPECT_EQ(result.exit_code, 0) << args << "\n" << result.output;
+    EXPECT_EQ(result.output.find("icrender: error"), std::string::npos) << args << "\n" << result.output;
+    EXPECT_FALSE(result.output.empty()) << args;
+  }
+}
+
+}  // namespace

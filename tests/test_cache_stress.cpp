@@ -1,0 +1,163 @@
+/*
+ * test_cache_stress.cpp: the shared cache variants (lck, lw, wf) under many threads making
+ * concurrent inserts and lookups, then checked:
+ *  - every thread finds each record it inserted right after inserting it (read-your-writes);
+ *  - afterwards a lookup at each record's own position and normal returns that record's value;
+ *  - no record is torn: each stored record matches the checksum written beside it;
+ *  - the counts add up (records held = records inserted) and records_lost = 0.
+ * Runs in the "stress" label, which .ci/run also builds and runs under ThreadSanitizer.
+ * ICRENDER_STRESS_SCALE (default 1) multiplies the operation counts; ICRENDER_SOAK_SECONDS
+ * turns the 64-thread case into a soak of that many seconds.
+ */
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdlib>
+#include <thread>
+#include <vector>
+
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include "cache/cache.h"
+#include "core/rng.h"
+
+namespace icr {
+namespace {
+
+double env_number(const char* name, double fallback) {
+  const char* v = std::getenv(name);
+  return v ? std::atof(v) : fallback;
+}
+
+// A record whose irradiance encodes who made it. Positions follow an additive recurrence
+// (Roberts' R3 sequence) over a global index, so no two records share a position.
+Record make_record(uint32_t thread, uint32_t i) {
+  const double u = double(thread) * 1048576.0 + double(i) + 1;
+  auto frac = [](double x) { return float(x - std::floor(x)); };
+  Rng rng(thread, i, 0x57e55);
+  Record r;
+  r.position = {frac(0.5 + u * 0.8191725133961645), frac(0.5 + u * 0.6710436067037893),
+                frac(0.5 + u * 0.5497004779019703)};
+  const float z = 2 * rng.uniform() - 1, phi = 2 * kPi * rng.uniform(), s = std::sqrt(1 - z * z);
+  r.normal = {s * std::cos(phi), s * std::sin(phi), z};
+  r.irradiance = {float(thread + 1), float(i % 1000) + 1.0f, 1.0f};
+  r.radius = 0.002f + 0.05f * rng.uniform();
+  return r;
+}
+
+bool close_to(Vec3 a, Vec3 b) { return length(a - b) <= 1e-3f * length(b); }
+
+struct Outcome {
+  std::atomic<uint64_t> inserted{0}, own_found{0}, own_missed{0}, lookups{0};
+};
+
+void hammer(IrradianceCache& cache, int threads, uint32_t per_thread, float accuracy, Outcome& out,
+            double soak_seconds) {
+  const auto start = std::chrono::steady_clock::now();
+  tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, size_t(threads));
+  tbb::task_arena arena(threads);
+  arena.execute([&] {
+    tbb::parallel_for(0, threads, [&](int t) {
+      Rng rng(uint32_t(t), 99);
+      uint32_t i = 0;
+      for (;; ++i) {
+        const bool soak = soak_seconds > 0;
+        if (!soak && i >= per_thread) break;
+        if (soak && (i & 255) == 0 &&
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > soak_seconds)
+          break;
+        const Record r = make_record(uint32_t(t), i);
+        cache.insert(r, accuracy * r.radius);
+        out.inserted.fetch_add(1, std::memory_order_relaxed);  // relaxed: a tally read after the join
+        Vec3 e;
+        if (cache.lookup(r.position, r.normal, 0, e) && close_to(e, r.irradiance))
+          out.own_found.fetch_add(1, std::memory_order_relaxed);  // relaxed: tally
+        else
+          out.own_missed.fetch_add(1, std::memory_order_relaxed);  // relaxed: tally
+        for (int k = 0; k < 4; ++k) {  // lookups anywhere, racing other threads' inserts
+          const Vec3 p(rng.uniform(), rng.uniform(), rng.uniform());
+          cache.lookup(p, normalize(Vec3(rng.uniform() - 0.5f, 0.5f, rng.uniform() - 0.5f)), 0, e);
+        }
+        out.lookups.fetch_add(5, std::memory_order_relaxed);  // relaxed: tally
+      }
+    });
+  });
+}
+
+void check_variant(CacheVariant variant, int threads, uint32_t per_thread, double soak_seconds = 0) {
+  CacheConfig config;
+  config.lo = Vec3(0);
+  config.hi = Vec3(1);
+  config.accuracy = 0.2f;
+  config.threads = threads;
+  config.max_bytes = size_t(2) << 30;
+  auto cache = make_cache(variant, config);
+  Outcome out;
+  hammer(*cache, threads, per_thread, config.accuracy, out, soak_seconds);
+  cache->end_frame();
+  const uint64_t inserted = out.inserted.load();
+  SCOPED_TRACE(std::string(variant_name(variant)) + " at " + std::to_string(threads) + " threads, " +
+               std::to_string(inserted) + " inserts");
+
+  EXPECT_EQ(out.own_missed.load(), 0u) << "a thread did not find a record it had just inserted";
+  const CacheStats stats = cache->stats();
+  EXPECT_EQ(stats.records, inserted);
+  EXPECT_EQ(stats.records_lost, 0u);
+  const Octree& tree = cache->global();
+  EXPECT_EQ(tree.records_reserved(), inserted);
+  EXPECT_EQ(tree.records_reachable(), inserted);
+
+  uint64_t torn = 0, unfound = 0, visited = 0;
+  tree.for_each_record([&](uint32_t id) {
+    ++visited;
+    const Record r = tree.record(id);
+    if (record_checksum(r) != tree.stored_checksum(id)) ++torn;
+    Vec3 e;
+    if (!cache->lookup(r.position, r.normal, 0, e) || !close_to(e, r.irradiance)) {
+      ++unfound;
+      ADD_FAILURE() << "record " << id << " at (" << r.position.x << ", " << r.position.y << ", " << r.position.z
+                    << ") radius " << r.radius << " gives (" << e.x << ", " << e.y << ", " << e.z << ") not ("
+                    << r.irradiance.x << ", " << r.irradiance.y << ", " << r.irradiance.z << ")";
+    }
+  });
+  EXPECT_EQ(visited, inserted);
+  EXPECT_EQ(torn, 0u);
+  EXPECT_EQ(unfound, 0u);
+}
+
+const uint32_t kPerThreadTotal = uint32_t(100000 * env_number("ICRENDER_STRESS_SCALE", 1));
+
+class SharedCacheStress : public ::testing::TestWithParam<std::tuple<CacheVariant, int>> {};
+
+TEST_P(SharedCacheStress, NothingLostNothingTorn) {
+  const auto [variant, threads] = GetParam();
+  check_variant(variant, threads, std::max<uint32_t>(1000, kPerThreadTotal / uint32_t(threads)));
+}
+
+INSTANTIATE_TEST_SUITE_P(Variants, SharedCacheStress,
+                         ::testing::Combine(::testing::Values(CacheVariant::wf, CacheVariant::lck, CacheVariant::lw),
+                                            ::testing::Values(2, 8, 64)),
+                         [](const auto& info) {
+                           return std::string(variant_name(std::get<0>(info.param))) + "_" +
+                                  std::to_string(std::get<1>(info.param)) + "threads";
+                         });
+
+TEST(SharedCacheSoak, WaitFreeAt64Threads) {
+  const double seconds = env_number("ICRENDER_SOAK_SECONDS", 0);
+  if (seconds <= 0) GTEST_SKIP() << "set ICRENDER_SOAK_SECONDS to run the 64-thread soak";
+  check_variant(CacheVariant::wf, 64, 0, seconds);
+}
+
+TEST(TraCache, RefusesMoreThanOneThread) {
+  CacheConfig config;
+  config.lo = Vec3(0);
+  config.hi = Vec3(1);
+  config.threads = 2;
+  EXPECT_ANY_THROW(make_cache(CacheVariant::tra, config));
+}
+
+}  // namespace
+}  // namespace icr

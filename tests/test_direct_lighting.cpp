@@ -1,0 +1,81 @@
+/*
+ * test_direct_lighting.cpp: the renderer's direct-lighting estimator on the benchmark Cornell
+ * box against Lambert's analytic irradiance from a uniformly emitting polygon:
+ *   E(p, n) = L / 2 * sum_i angle(v_i, v_i+1) * (n . unit(v_i x v_i+1)),  v_i = P_i - p,
+ * at points that see the whole light unoccluded. Tolerance: 0.5% with 65,536 stratified
+ * samples (the estimator's standard error there is below 0.1%).
+ */
+#include <gtest/gtest.h>
+
+#include "accel/accel.h"
+#include "core/sampling.h"
+#include "light/lights.h"
+#include "render_support.h"
+#include "support.h"
+
+namespace icr {
+namespace {
+
+const Vec3 kLight[4] = {{343, 548.3f, 332}, {213, 548.3f, 332}, {213, 548.3f, 227}, {343, 548.3f, 227}};
+const Vec3 kRadiance{17, 12, 4};
+
+Vec3 lambert_polygon_irradiance(Vec3 p, Vec3 n) {
+  double sum = 0;
+  for (int i = 0; i < 4; ++i) {
+    const Vec3 a = normalize(kLight[i] - p), b = normalize(kLight[(i + 1) % 4] - p);
+    const double angle = std::acos(std::clamp(double(dot(a, b)), -1.0, 1.0));
+    sum += angle * double(dot(n, normalize(cross(a, b))));
+  }
+  return kRadiance * float(std::fabs(sum) / 2);
+}
+
+Vec3 estimated_irradiance(const Lights& lights, Vec3 p, Vec3 n) {
+  constexpr int side = 256;
+  RayCounts counts;
+  Rng rng(17);
+  Vec3 sum(0);
+  for (int i = 0; i < side * side; ++i) {
+    const LightSample s{(float(i % side) + rng.uniform()) / side, (float(i / side) + rng.uniform()) / side, rng.uniform()};
+    sum += lights.irradiance(p, n, n, s, counts);
+  }
+  return sum / float(side * side);
+}
+
+TEST(DirectLighting, CornellMatchesLambertsPolygonFormula) {
+  const SceneDesc desc = test::load_desc(test::source_dir() / "scenes" / "cornell.json");
+  const Scene scene = load_scene(desc);
+  const Accel accel(scene);
+  const Lights lights(scene, accel);
+  struct Case {
+    Vec3 p, n;
+  };
+  const Case cases[] = {
+      {{278, 400, 280}, {0, 1, 0}},                       // in the air under the light
+      {{278, 300, 100}, normalize(Vec3(0, 1, 0.5f))},     // tilted towards the light
+      {{450, 0.0f, 100}, {0, 1, 0}},                      // the floor, in front of the blocks
+      {{100, 500, 500}, normalize(Vec3(1, 0.2f, -1))},    // grazing
+      {{5, 300, 280}, {1, 0, 0}},                         // next to the green wall
+  };
+  for (const Case& c : cases) {
+    const Vec3 expected = lambert_polygon_irradiance(c.p, c.n);
+    const Vec3 got = estimated_irradiance(lights, c.p, c.n);
+    for (int ch = 0; ch < 3; ++ch)
+      EXPECT_NEAR(got[ch], expected[ch], 0.005f * expected[ch]) << "at (" << c.p.x << ", " << c.p.y << ", " << c.p.z << ")";
+  }
+}
+
+TEST(DirectLighting, PointsFacingAwayOrShadowedGetNoLight) {
+  const SceneDesc desc = test::load_desc(test::source_dir() / "scenes" / "cornell.json");
+  const Scene scene = load_scene(desc);
+  const Accel accel(scene);
+  const Lights lights(scene, accel);
+  // Facing down, under the light: the light is behind the surface.
+  EXPECT_EQ(max_component(estimated_irradiance(lights, {278, 400, 280}, {0, -1, 0})), 0.0f);
+  // Above the light (between it and the ceiling): the light is one-sided and emits downwards.
+  EXPECT_EQ(max_component(estimated_irradiance(lights, {278, 548.6f, 280}, {0, -1, 0})), 0.0f);
+  // Inside the tall block's shadow volume: the floor under the block.
+  EXPECT_EQ(max_component(estimated_irradiance(lights, {370, 0.5f, 350}, {0, 1, 0})), 0.0f);
+}
+
+}  // namespace
+}  // namespace icr

@@ -1,0 +1,134 @@
+/*
+ * test_irradiance_cache.cpp: the irradiance cache (TRA, one thread unless stated) held to
+ * path-traced references and to its own sample counts.
+ *
+ * Image tolerances: RMSE over pixels clamped to 1, the measure of the pbrt-v2 comparison in
+ * the README. pbrt-v2's irradiance cache scores 0.011 on the benchmark Cornell box; ours must
+ * do at least as well at default settings (it measures ~0.008: most of it is the 9-sample
+ * pixel noise along edges, the reference's own noise is ~0.001). A cache that lost its
+ * indirect light would still score ~0.012, so the mean radiance is held within 1% as well
+ * (indirect light is 13% of it).
+ */
+#include <gtest/gtest.h>
+
+#include "gi/record_compute.h"
+#include "render/image_io.h"
+#include "render_support.h"
+#include "support.h"
+#include "tasks/frame_context.h"
+
+namespace icr {
+namespace {
+
+const std::filesystem::path kCornell = test::source_dir() / "scenes" / "cornell.json";
+
+void expect_matches_reference(const Film& film, const std::filesystem::path& reference, double max_rmse) {
+  const Film ref = read_image(reference);
+  const double error = rmse(film, ref);
+  EXPECT_LT(error, max_rmse) << "against " << reference;
+  const Vec3 mean = film.mean(), ref_mean = ref.mean();
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(mean[c], ref_mean[c], 0.01 * ref_mean[c]) << "channel " << c;
+  std::printf("RMSE %.5f against %s; mean %.5f vs %.5f\n", error, reference.filename().c_str(), mean.y, ref_mean.y);
+}
+
+TEST(IrradianceCacheImage, CornellAtDefaultsMatchesPathReference) {
+  const auto out = test::render_desc(test::load_desc(kCornell), CacheVariant::wf, 2);
+  expect_matches_reference(out.film, test::source_dir() / "data" / "references" / "cornell-path.exr", 0.011);
+}
+
+TEST(IrradianceCacheImage, McGuireCornellBoxMatchesPathReference) {
+  if (test::shared_scenes().empty()) GTEST_SKIP() << "../shared/scenes is absent: CornellBox-Original unavailable";
+  const auto out = test::render_desc(test::load_desc(test::source_dir() / "tests" / "data" / "cornell-original-small.json"),
+                                     CacheVariant::wf, 2);
+  // 200x150: pixels are 3x larger than at 600x400, so edge noise weighs more; measured 0.018.
+  expect_matches_reference(out.film, test::source_dir() / "data" / "references" / "cornell-original-small-path.exr",
+                           0.025);
+}
+
+// Interpolation error of one cache against accurate irradiance at the camera's hit points.
+double interpolation_error(bool gradients, uint64_t& records) {
+  SceneDesc desc = test::load_desc(kCornell);
+  desc.camera.width = 120;
+  desc.camera.height = 80;
+  desc.render.spp = 1;
+  desc.render.accuracy = 0.4f;  // few records, far apart: where interpolation matters
+  desc.render.gradients = gradients;
+  const Scene scene = load_scene(desc);
+  RenderOptions options;
+  options.cache = CacheVariant::tra;
+  Renderer renderer(scene, options);
+  RenderStats stats;
+  renderer.render_frame(stats);
+  records = stats.cache.records;
+  const ShadingContext ctx{scene, renderer.accel(), renderer.lights(), renderer.camera(), desc.render};
+  double squares = 0;
+  int n = 0;
+  for (int y = 3; y < 80; y += 7)
+    for (int x = 3; x < 120; x += 7) {
+      const Vec3 dir = renderer.camera().direction(float(x) + 0.5f, float(y) + 0.5f);
+      Hit hit;
+      RayCounts counts;
+      if (!renderer.accel().intersect(renderer.camera().eye(), dir, 1e30f, hit, RayKind::primary, counts)) continue;
+      const SurfacePoint sp = make_surface(scene, hit, dir);
+      Vec3 cached;
+      if (!renderer.cache()->lookup(sp.p, sp.ns, 0, cached)) continue;
+      HemisphereSamples s = make_hemisphere_samples(8192);
+      gather_hemisphere_rows(ctx, sp, 0, 77, 0, s.layout.theta, nullptr, s, counts);
+      const Vec3 exact = record_from_samples(s, Frame(sp.ns), sp.p).irradiance;
+      squares += double(luminance(cached - exact) * luminance(cached - exact));
+      ++n;
+    }
+  return std::sqrt(squares / std::max(1, n));
+}
+
+TEST(IrradianceCacheGradients, LowerTheErrorAtTheSameRecordCount) {
+  uint64_t records_with = 0, records_without = 0;
+  const double with_gradients = interpolation_error(true, records_with);
+  const double without_gradients = interpolation_error(false, records_without);
+  EXPECT_EQ(records_with, records_without);
+  EXPECT_LT(with_gradients, 0.9 * without_gradients);
+  std::printf("interpolation RMS error: %.5f with gradients, %.5f without (%llu records)\n", with_gradients,
+              without_gradients, static_cast<unsigned long long>(records_with));
+}
+
+uint64_t records_at_accuracy(float accuracy) {
+  SceneDesc desc = test::load_desc(kCornell);
+  desc.render.accuracy = accuracy;
+  desc.render.spp = 1;
+  return test::render_desc(desc, CacheVariant::tra, 1).stats.cache.records;
+}
+
+TEST(IrradianceCacheCounts, CornellRecordsInBandAndFallingWithAccuracy) {
+  // Band: the default accuracy's count, measured at 1 spp (records depend on hit points, not
+  // on the sample count), about +-13% around the 2,541 measured when this was written.
+  const uint64_t at_default = records_at_accuracy(0.25f);
+  EXPECT_GT(at_default, 2200u);
+  EXPECT_LT(at_default, 2900u);
+  std::printf("records at the default accuracy: %llu\n", static_cast<unsigned long long>(at_default));
+  uint64_t previous = UINT64_MAX;
+  for (float a : {0.1f, 0.2f, 0.3f, 0.5f, 0.8f}) {
+    const uint64_t records = records_at_accuracy(a);
+    std::printf("accuracy %.2f: %llu records\n", a, static_cast<unsigned long long>(records));
+    EXPECT_LT(records, previous) << "records did not fall when accuracy grew to " << a;
+    previous = records;
+  }
+}
+
+TEST(IrradianceCacheCounts, SecondRenderOverAFullCacheCreatesNoRecord) {
+  SceneDesc desc = test::load_desc(kCornell);
+  desc.camera.width = 300;
+  desc.camera.height = 200;
+  const Scene scene = load_scene(desc);
+  RenderOptions options;
+  options.cache = CacheVariant::tra;
+  Renderer renderer(scene, options);
+  RenderStats first, second;
+  renderer.render_frame(first);
+  renderer.render_frame(second);
+  EXPECT_GT(first.totals.records_created, 0u);
+  EXPECT_EQ(second.totals.records_created, 0u);
+  EXPECT_EQ(second.totals.interpolated, second.totals.lookups);
+}
+
+}  // namespace
+}  // namespace icr
