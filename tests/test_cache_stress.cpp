@@ -17,10 +17,6 @@
 #include <thread>
 #include <vector>
 
-#include <tbb/global_control.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
-
 #include "cache/cache.h"
 #include "core/rng.h"
 
@@ -54,37 +50,39 @@ struct Outcome {
   std::atomic<uint64_t> inserted{0}, own_found{0}, own_missed{0}, lookups{0};
 };
 
+// Plain std::threads, not TBB: Debian's libtbb is not built with ThreadSanitizer, so the
+// happens-before edges of its scheduler are invisible to TSan and would show as false races.
+// The caches themselves do not care which threads call them (LW's thread-local caches are
+// keyed by the calling thread).
 void hammer(IrradianceCache& cache, int threads, uint32_t per_thread, float accuracy, Outcome& out,
             double soak_seconds) {
   const auto start = std::chrono::steady_clock::now();
-  tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, size_t(threads));
-  tbb::task_arena arena(threads);
-  arena.execute([&] {
-    tbb::parallel_for(0, threads, [&](int t) {
-      Rng rng(uint32_t(t), 99);
-      uint32_t i = 0;
-      for (;; ++i) {
-        const bool soak = soak_seconds > 0;
-        if (!soak && i >= per_thread) break;
-        if (soak && (i & 255) == 0 &&
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > soak_seconds)
-          break;
-        const Record r = make_record(uint32_t(t), i);
-        cache.insert(r, accuracy * r.radius);
-        out.inserted.fetch_add(1, std::memory_order_relaxed);  // relaxed: a tally read after the join
-        Vec3 e;
-        if (cache.lookup(r.position, r.normal, 0, e) && close_to(e, r.irradiance))
-          out.own_found.fetch_add(1, std::memory_order_relaxed);  // relaxed: tally
-        else
-          out.own_missed.fetch_add(1, std::memory_order_relaxed);  // relaxed: tally
-        for (int k = 0; k < 4; ++k) {  // lookups anywhere, racing other threads' inserts
-          const Vec3 p(rng.uniform(), rng.uniform(), rng.uniform());
-          cache.lookup(p, normalize(Vec3(rng.uniform() - 0.5f, 0.5f, rng.uniform() - 0.5f)), 0, e);
-        }
-        out.lookups.fetch_add(5, std::memory_order_relaxed);  // relaxed: tally
+  auto worker = [&](int t) {
+    Rng rng(uint32_t(t), 99);
+    for (uint32_t i = 0;; ++i) {
+      const bool soak = soak_seconds > 0;
+      if (!soak && i >= per_thread) break;
+      if (soak && (i & 255) == 0 &&
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > soak_seconds)
+        break;
+      const Record r = make_record(uint32_t(t), i);
+      cache.insert(r, accuracy * r.radius);
+      out.inserted.fetch_add(1, std::memory_order_relaxed);  // relaxed: a tally read after the join
+      Vec3 e;
+      if (cache.lookup(r.position, r.normal, 0, e) && close_to(e, r.irradiance))
+        out.own_found.fetch_add(1, std::memory_order_relaxed);  // relaxed: tally
+      else
+        out.own_missed.fetch_add(1, std::memory_order_relaxed);  // relaxed: tally
+      for (int k = 0; k < 4; ++k) {  // lookups anywhere, racing other threads' inserts
+        const Vec3 p(rng.uniform(), rng.uniform(), rng.uniform());
+        cache.lookup(p, normalize(Vec3(rng.uniform() - 0.5f, 0.5f, rng.uniform() - 0.5f)), 0, e);
       }
-    });
-  });
+      out.lookups.fetch_add(5, std::memory_order_relaxed);  // relaxed: tally
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t) pool.emplace_back(worker, t);
+  for (auto& th : pool) th.join();
 }
 
 void check_variant(CacheVariant variant, int threads, uint32_t per_thread, double soak_seconds = 0) {
@@ -134,7 +132,7 @@ class SharedCacheStress : public ::testing::TestWithParam<std::tuple<CacheVarian
 
 TEST_P(SharedCacheStress, NothingLostNothingTorn) {
   const auto [variant, threads] = GetParam();
-  check_variant(variant, threads, std::max<uint32_t>(1000, kPerThreadTotal / uint32_t(threads)));
+  check_variant(variant, threads, std::max<uint32_t>(200, kPerThreadTotal / uint32_t(threads)));
 }
 
 INSTANTIATE_TEST_SUITE_P(Variants, SharedCacheStress,

@@ -1,6 +1,6 @@
 /*
  * test_scene_load.cpp: every real scene of ../shared/scenes loads through the project's scene
- * files (scenes/*.json) with the triangle and MTL material counts of its PROVENANCE.txt and
+ * files (scenes/NAME.json) with the triangle and MTL material counts of its PROVENANCE.txt and
  * ../shared/README.md, and the project's own Cornell mesh (data/cornell) is the benchmark mesh.
  *
  * Triangles are counted as the OBJ has them: loaded + skipped as degenerate, minus the 2

@@ -108,6 +108,7 @@ void apply_overrides(const Options& o, SceneDesc& desc) {
   if (o.overture) r.overture = true;
   if (o.no_overture) r.overture = false;
   if (o.no_gradients) r.gradients = false;
+  if (o.seed) r.seed = *o.seed;
   if ((o.min_spacing || o.max_spacing) && !(r.max_spacing_px >= r.min_spacing_px))
     fail("--min-spacing/--max-spacing: the largest record radius (" + short_number(r.max_spacing_px) +
          ") is below the smallest (" + short_number(r.min_spacing_px) + ")");
@@ -218,7 +219,7 @@ int main(int argc, char** argv) {
   render->add_flag("--no-overture", o.no_overture, "skip the overture pass")->excludes(ov);
   render->add_flag("--no-gradients", o.no_gradients, "interpolate records without their gradients");
   render->add_option("--cache", o.cache, "cache variant: tra, lck, lw or wf (default)")->check(CLI::IsMember({"tra", "lck", "lw", "wf"}));
-  render->add_option("--seed", o.seed, "seed of every random stream (default 0)");
+  render->add_option("--seed", o.seed, "seed of every random stream (default 0)")->check(int_in(0, 4294967295LL));
   render->add_option("--tile", o.tile, "tile size in pixels (default 16)")->check(int_in(1, 4096));
   render->add_option("--cache-mb", o.cache_mb, "irradiance cache memory cap in MiB (default 4096)")->check(int_in(1, 1 << 20));
   if (argc >= 2 && argv[1][0] != '-' && std::strcmp(argv[1], "render") != 0) {

@@ -12,6 +12,7 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <string_view>
 
 #include <tiny_obj_loader.h>
 
@@ -59,11 +60,31 @@ int load_texture_once(Scene& scene, std::map<std::string, int>& cache, const std
 bool finite3(const float* v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
 
 // Whitespace-separated tokens of one line, without a trailing comment.
-std::vector<std::string> tokens_of(const std::string& line) {
+void tokens_of(std::string_view line, std::vector<std::string>& tokens) {
+  tokens.clear();
+  line = line.substr(0, line.find('#'));
+  auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; };
+  for (size_t i = 0; i < line.size();) {
+    while (i < line.size() && blank(line[i])) ++i;
+    size_t j = i;
+    while (j < line.size() && !blank(line[j])) ++j;
+    if (j > i) tokens.emplace_back(line.substr(i, j - i));
+    i = j;
+  }
+}
+
+// Calls `each(line_number, tokens)` for every line of `text`.
+template <class F>
+void for_each_line(const std::string& text, F&& each) {
   std::vector<std::string> tokens;
-  std::stringstream in(line.substr(0, line.find('#')));
-  for (std::string t; in >> t;) tokens.push_back(t);
-  return tokens;
+  size_t number = 0;
+  for (size_t begin = 0; begin < text.size();) {
+    size_t end = text.find('\n', begin);
+    if (end == std::string::npos) end = text.size();
+    tokens_of(std::string_view(text).substr(begin, end - begin), tokens);
+    each(++number, tokens);
+    begin = end + 1;
+  }
 }
 
 // The whole token as a number, or nullopt. Accepts "nan" and "inf" (so they can be named).
@@ -97,12 +118,8 @@ void precheck_mtl(const std::filesystem::path& file) {
   std::error_code ec;
   if (std::filesystem::is_directory(file, ec)) fail(file.string() + ": material library is a folder");
   if (!std::filesystem::is_regular_file(file, ec)) return;  // tinyobjloader reports it missing
-  std::stringstream lines(read_text(file, "material library"));
-  size_t number = 0;
-  for (std::string line; std::getline(lines, line);) {
-    ++number;
-    const auto t = tokens_of(line);
-    if (t.empty() || (t[0] != "Kd" && t[0] != "Ke")) continue;
+  for_each_line(read_text(file, "material library"), [&](size_t number, const std::vector<std::string>& t) {
+    if (t.empty() || (t[0] != "Kd" && t[0] != "Ke")) return;
     const std::string where = file.string() + ": line " + std::to_string(number) + ": " + t[0];
     if (t.size() != 4) fail(where + ": expected 3 numbers");
     for (size_t i = 1; i < 4; ++i) {
@@ -110,7 +127,7 @@ void precheck_mtl(const std::filesystem::path& file) {
       if (!v) fail(where + ": '" + t[i] + "' is not a number");
       if (!std::isfinite(*v)) fail(where + ": '" + t[i] + "' is not a finite number");
     }
-  }
+  });
 }
 
 // A pass over the OBJ text before tinyobjloader, which reads "nan", "inf" or "abc" as a
@@ -118,31 +135,28 @@ void precheck_mtl(const std::filesystem::path& file) {
 // finite numbers, faces at least 3 indices in range, and the mesh at least one face. Errors
 // name the line.
 void precheck_obj(const std::filesystem::path& file, const std::string& obj) {
-  std::stringstream lines(read_text(file, "OBJ file"));
-  size_t number = 0, vertices = 0, faces = 0;
+  size_t vertices = 0, faces = 0;
   long long max_index = 0;
   size_t max_index_line = 0;
-  for (std::string line; std::getline(lines, line);) {
-    ++number;
-    const auto t = tokens_of(line);
-    if (t.empty()) continue;
-    const std::string where = obj + ": line " + std::to_string(number);
+  for_each_line(read_text(file, "OBJ file"), [&](size_t number, const std::vector<std::string>& t) {
+    if (t.empty()) return;
+    auto where = [&] { return obj + ": line " + std::to_string(number); };
     if (t[0] == "v") {
-      if (t.size() < 4) fail(where + ": a vertex needs 3 coordinates");
+      if (t.size() < 4) fail(where() + ": a vertex needs 3 coordinates");
       for (size_t i = 1; i < t.size(); ++i) {
         const auto v = parse_number(t[i]);
-        if (!v) fail(where + ": vertex coordinate '" + t[i] + "' is not a number");
-        if (!std::isfinite(*v) || std::fabs(*v) > 1e30)
-          fail(where + ": vertex coordinate '" + t[i] + "' is not a finite number");
+        if (!v) fail(where() + ": vertex coordinate '" + t[i] + "' is not a number");
+        if (!std::isfinite(*v)) fail(where() + ": vertex coordinate '" + t[i] + "' is not a finite number");
+        if (std::fabs(*v) > 1e30) fail(where() + ": vertex coordinate '" + t[i] + "' is out of range");
       }
       ++vertices;
     } else if (t[0] == "f") {
-      if (t.size() < 4) fail(where + ": a face needs at least 3 vertices");
+      if (t.size() < 4) fail(where() + ": a face needs at least 3 vertices");
       for (size_t i = 1; i < t.size(); ++i) {
         const auto index = parse_index(t[i]);
-        if (!index || *index == 0) fail(where + ": bad face vertex '" + t[i] + "'");
+        if (!index || *index == 0) fail(where() + ": bad face vertex '" + t[i] + "'");
         if (*index < 0 && -*index > (long long)vertices)
-          fail(where + ": face vertex " + t[i] + " reaches before the first vertex (" + std::to_string(vertices) +
+          fail(where() + ": face vertex " + t[i] + " reaches before the first vertex (" + std::to_string(vertices) +
                " defined so far)");
         if (*index > max_index) max_index = *index, max_index_line = number;
       }
@@ -150,7 +164,7 @@ void precheck_obj(const std::filesystem::path& file, const std::string& obj) {
     } else if (t[0] == "mtllib") {
       for (size_t i = 1; i < t.size(); ++i) precheck_mtl(file.parent_path() / t[i]);
     }
-  }
+  });
   if (max_index > (long long)vertices)
     fail(obj + ": line " + std::to_string(max_index_line) + ": face references vertex " + std::to_string(max_index) +
          " but the file has only " + std::to_string(vertices));

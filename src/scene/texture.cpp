@@ -40,13 +40,14 @@ Texture Texture::load(const std::filesystem::path& path, const std::string& refe
   Texture tex;
   tex.width_ = spec.width;
   tex.height_ = spec.height;
-  // In strips, growing as they decode, so a truncated file fails before the full allocation.
+  // In strips, so a file with too little data fails before the full allocation.
   std::vector<float> raw;
   for (int y0 = 0; y0 < spec.height; y0 += kStripRows) {
     const int y1 = std::min(spec.height, y0 + kStripRows);
     raw.assign(size_t(y1 - y0) * size_t(spec.width) * size_t(channels), 0.0f);
     if (!input->read_scanlines(0, 0, spec.y + y0, spec.y + y1, 0, 0, channels, OIIO::TypeDesc::FLOAT, raw.data()))
       fail(referrer + ": cannot decode texture " + name + ": " + input->geterror());
+    if (y0 == 0) tex.pixels_.reserve(size_t(spec.width) * size_t(spec.height));  // the data is there
     for (size_t i = 0; i < raw.size() / size_t(channels); ++i) {
       const float* p = &raw[i * size_t(channels)];
       Vec3 c = channels >= 3 ? Vec3(p[0], p[1], p[2]) : Vec3(p[0]);
