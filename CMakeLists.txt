@@ -51,9 +51,11 @@ add_library(icrender_core STATIC
   src/cache/lck.cpp
   src/cache/lw.cpp
   src/cache/wf.cpp
+  src/cache/cache_file.cpp
   src/render/film.cpp
   src/render/image_io.cpp
   src/render/renderer.cpp
+  src/render/animation.cpp
   src/render/stats.cpp
   src/render/progress.cpp
   tasks/tile_trace.cpp

@@ -1,3 +1,9 @@
 # perf/: tools and Google Benchmark microbenchmarks. Timings are never ctest results.
 add_executable(icrender-compare imgcompare.cpp)
 target_link_libraries(icrender-compare PRIVATE icrender_core)
+
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(bench_cache bench_cache.cpp)
+  target_link_libraries(bench_cache PRIVATE icrender_core benchmark::benchmark)
+endif()

@@ -30,6 +30,10 @@ fs::path shared_folder(const std::string& scene_folder, std::string& why) {
           " does not exist (set ICRENDER_SHARED_SCENES to another copy)";
     return {};
   }
+  if (!fs::is_directory(shared)) {
+    why = "shared scenes folder missing: " + shared.string() + " (from ICRENDER_SHARED_SCENES) does not exist";
+    return {};
+  }
   if (!fs::is_directory(shared / scene_folder)) {
     why = "shared scene folder missing: " + (shared / scene_folder).string();
     return {};

@@ -25,6 +25,10 @@
 #include <embree3/rtcore_config.h>
 #include <tbb/version.h>
 
+#include <sys/resource.h>
+
+#include "cache/cache_file.h"
+#include "render/animation.h"
 #include "render/image_io.h"
 #include "render/renderer.h"
 #include "render/stats.h"
@@ -44,6 +48,9 @@ struct Options {
   int tile = 16;
   int cache_mb = 4096;
   std::optional<uint32_t> seed;
+  int frames = 1;
+  bool orbit = false;
+  std::string video, cache_in, cache_out;
 };
 
 // Number validators whose messages say what is wrong ("'abc' is not an integer") instead of
@@ -121,6 +128,23 @@ void apply_overrides(const Options& o, SceneDesc& desc) {
   }
 }
 
+double peak_rss_mb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return double(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+// Encodes the numbered frames with ffmpeg (checked to exist before rendering).
+void encode_video(const Options& o, const std::vector<std::filesystem::path>& frames) {
+  const auto first = frames.front();
+  std::string pattern = first.string();
+  const auto at = pattern.rfind("_0001");
+  if (at != std::string::npos) pattern.replace(at, 5, "_%04d");
+  const std::string command = "ffmpeg -loglevel error -y -framerate 25 -i '" + pattern +
+                              "' -pix_fmt yuv420p -vf 'scale=trunc(iw/2)*2:trunc(ih/2)*2' '" + o.video + "'";
+  if (std::system(command.c_str()) != 0) fail("--video " + o.video + ": ffmpeg failed");
+}
+
 double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
@@ -132,7 +156,7 @@ int run_render(const Options& o) {
   const auto t0 = std::chrono::steady_clock::now();
   check_output_path(o.output);
   if (!o.stats.empty()) {
-    check_stats_path(o.stats);
+    check_writable_file(o.stats, "--stats");
     std::error_code ec;
     if (std::filesystem::weakly_canonical(o.stats, ec) == std::filesystem::weakly_canonical(o.output, ec))
       fail("--stats " + o.stats + ": same file as the output image");
@@ -156,6 +180,13 @@ int run_render(const Options& o) {
       std::cerr << "icrender: note: skipped " << scene.report.degenerate_skipped << " degenerate triangles\n";
   }
 
+  if (!o.video.empty() && std::system("command -v ffmpeg >/dev/null 2>&1") != 0)
+    fail("--video " + o.video + ": ffmpeg is not installed (apt-get install ffmpeg)");
+  if (o.frames > 1 && o.output.find('%') != std::string::npos) fail("-o " + o.output + ": '%' is not allowed");
+  if ((!o.cache_in.empty() || !o.cache_out.empty()) && desc.render.gi != GiMode::ic)
+    fail(std::string(o.cache_in.empty() ? "--cache-out" : "--cache-in") + ": needs --gi ic");
+  if (!o.cache_out.empty()) check_writable_file(o.cache_out, "--cache-out");
+
   RenderOptions options;
   options.threads = o.threads;
   options.cache = variant;
@@ -165,22 +196,70 @@ int run_render(const Options& o) {
   Renderer renderer(scene, options);  // runs its frames in an arena of options.threads
   if (renderer.lights().empty())
     std::cerr << "icrender: warning: " << o.scene << ": the scene has no light; the image will be black\n";
-  const Film film = renderer.render_frame(stats);
-  const auto t_write = std::chrono::steady_clock::now();
-  write_image(o.output, film);
-  stats.write_s = seconds_since(t_write);
+  const uint64_t fingerprint = scene_fingerprint(scene);
+  if (!o.cache_in.empty()) {
+    const uint64_t loaded = load_cache(o.cache_in, *renderer.cache(), fingerprint, desc.render.accuracy);
+    if (!o.quiet) std::cerr << "icrender: loaded " << loaded << " records from " << o.cache_in << "\n";
+  }
+
+  // Frames: the camera moves (orbit or keyframes), the cache lives on.
+  const bool moving = o.orbit || !desc.camera_path.empty();
+  nlohmann::json frames = nlohmann::json::array();
+  std::vector<std::filesystem::path> written;
+  double later_frames_seconds = 0;
+  Film film;
+  for (int f = 0; f < o.frames; ++f) {
+    if (moving) renderer.set_camera(camera_for_frame(desc, f, o.frames, o.orbit));
+    RenderStats frame;
+    film = renderer.render_frame(frame);
+    const auto t_write = std::chrono::steady_clock::now();
+    const auto path = frame_path(o.output, f, o.frames);
+    write_image(path, film);
+    written.push_back(path);
+    stats.write_s += seconds_since(t_write);
+    stats.render_s += frame.render_s;
+    stats.overture_s += frame.overture_s;
+    stats.totals += frame.totals;
+    const ThreadStats& t = frame.totals;
+    frames.push_back({{"frame", f + 1}, {"time_s", frame.render_s}, {"records_created", t.records_created},
+                      {"lookups", t.lookups},
+                      {"interpolated_share", t.lookups ? double(t.interpolated) / double(t.lookups) : 0.0}});
+    if (f > 0) later_frames_seconds += frame.render_s;
+    stats.cache = frame.cache;
+    stats.has_cache = frame.has_cache;
+    stats.variant = frame.variant;
+    stats.threads = frame.threads;
+    stats.triangles = frame.triangles;
+    stats.materials = frame.materials;
+    stats.lights = frame.lights;
+    stats.emitter_triangles = frame.emitter_triangles;
+    stats.degenerate_skipped = frame.degenerate_skipped;
+    stats.width = frame.width;
+    stats.height = frame.height;
+    stats.spp = frame.spp;
+    stats.accel_s = frame.accel_s;
+  }
+  if (!o.cache_out.empty()) save_cache(o.cache_out, renderer.cache()->global(), fingerprint);
+  if (!o.video.empty()) encode_video(o, written);
   if (!o.stats.empty()) {
+    nlohmann::json j = stats_to_json(stats);
+    j["peak_rss_mb"] = peak_rss_mb();
+    if (o.frames > 1) {
+      j["frames"] = frames;
+      j["mean_fps_2_to_f"] = later_frames_seconds > 0 ? double(o.frames - 1) / later_frames_seconds : 0.0;
+    }
     try {
-      write_stats(o.stats, stats_to_json(stats));
+      write_stats(o.stats, j);
     } catch (...) {  // a failed run leaves no image behind
       std::error_code ec;
-      std::filesystem::remove(o.output, ec);
+      for (const auto& path : written) std::filesystem::remove(path, ec);
       throw;
     }
   }
   if (!o.quiet)
-    std::cerr << "icrender: wrote " << o.output << " (" << film.width << "x" << film.height << ", "
-              << stats.render_s << " s render, " << stats.totals.records_created << " records)\n";
+    std::cerr << "icrender: wrote " << (o.frames > 1 ? std::to_string(o.frames) + " frames to " : "")
+              << written.back().string() << " (" << film.width << "x" << film.height << ", " << stats.render_s
+              << " s render, " << stats.totals.records_created << " records)\n";
   return 0;
 }
 
@@ -220,6 +299,11 @@ int main(int argc, char** argv) {
   render->add_flag("--no-gradients", o.no_gradients, "interpolate records without their gradients");
   render->add_option("--cache", o.cache, "cache variant: tra, lck, lw or wf (default)")->check(CLI::IsMember({"tra", "lck", "lw", "wf"}));
   render->add_option("--seed", o.seed, "seed of every random stream (default 0)")->check(int_in(0, 4294967295LL));
+  render->add_option("--frames", o.frames, "frames to render; the cache lives on between them")->check(int_in(1, 100000));
+  render->add_flag("--orbit", o.orbit, "animate a 360-degree orbit of the eye around the look-at point");
+  render->add_option("--video", o.video, "encode the frames to a video with ffmpeg");
+  render->add_option("--cache-in", o.cache_in, "start from a saved irradiance cache");
+  render->add_option("--cache-out", o.cache_out, "save the irradiance cache after the last frame");
   render->add_option("--tile", o.tile, "tile size in pixels (default 16)")->check(int_in(1, 4096));
   render->add_option("--cache-mb", o.cache_mb, "irradiance cache memory cap in MiB (default 4096)")->check(int_in(1, 1 << 20));
   if (argc >= 2 && argv[1][0] != '-' && std::strcmp(argv[1], "render") != 0) {

@@ -43,6 +43,8 @@ Renderer::Renderer(const Scene& scene, const RenderOptions& options) : scene_(sc
 
 Renderer::~Renderer() = default;
 
+void Renderer::set_camera(const CameraDesc& camera) { camera_ = std::make_unique<Camera>(camera); }
+
 Film Renderer::render_frame(RenderStats& stats) {
   // The frame runs in an arena of exactly the requested size; global_control lifts TBB's
   // default cap (the core count) so that more threads than cores really run.

@@ -31,6 +31,8 @@ class Renderer {
   ~Renderer();
   // Renders one frame; the cache lives on between calls (animation, re-render over a full cache).
   Film render_frame(RenderStats& stats);
+  // Moves the camera for the next frame (animations); the cache stays.
+  void set_camera(const CameraDesc& camera);
   IrradianceCache* cache() { return cache_.get(); }
   const Accel& accel() const { return *accel_; }
   const Lights& lights() const { return *lights_; }

@@ -47,19 +47,19 @@ nlohmann::json stats_to_json(const RenderStats& s) {
   return j;
 }
 
-void check_stats_path(const std::filesystem::path& path) {
+void check_writable_file(const std::filesystem::path& path, const std::string& option) {
   namespace fs = std::filesystem;
   const fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
   std::error_code ec;
-  if (path.filename().empty()) fail("--stats " + path.string() + ": not a file name");
-  if (!fs::is_directory(dir, ec)) fail("--stats " + path.string() + ": folder " + dir.string() + " does not exist");
-  if (access(dir.c_str(), W_OK) != 0) fail("--stats " + path.string() + ": folder " + dir.string() + " is not writable");
+  if (path.filename().empty()) fail(option + " " + path.string() + ": not a file name");
+  if (!fs::is_directory(dir, ec)) fail(option + " " + path.string() + ": folder " + dir.string() + " does not exist");
+  if (access(dir.c_str(), W_OK) != 0) fail(option + " " + path.string() + ": folder " + dir.string() + " is not writable");
   if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))
-    fail("--stats " + path.string() + ": exists and is not a regular file");
+    fail(option + " " + path.string() + ": exists and is not a regular file");
 }
 
 void write_stats(const std::filesystem::path& path, const nlohmann::json& stats) {
-  check_stats_path(path);
+  check_writable_file(path, "--stats");
   const auto dir = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
   const auto tmp = dir / ("." + path.filename().string() + ".tmp-" + std::to_string(getpid()));
   std::error_code ec;

@@ -27,7 +27,8 @@ struct RenderStats {
 nlohmann::json stats_to_json(const RenderStats& stats);
 // Throws InputError (naming --stats) when the folder is missing or not writable or the path
 // is a folder: called before rendering, so a bad --stats costs no render.
-void check_stats_path(const std::filesystem::path& path);
+// Throws InputError naming `option` unless `path` can be written as a file.
+void check_writable_file(const std::filesystem::path& path, const std::string& option);
 void write_stats(const std::filesystem::path& path, const nlohmann::json& stats);  // temp file + rename
 
 }  // namespace icr

@@ -360,6 +360,17 @@ SceneDesc parse_checked(const std::string& text, const std::filesystem::path& na
     for (size_t i = 0; i < quads.size(); ++i)
       scene.quad_lights.push_back(read_quad(ObjectReader(quads[i], r.path("quad_lights") + "[" + std::to_string(i) + "]")));
   }
+  if (r.has("camera_path")) {
+    const json& keys = r.get("camera_path");
+    if (!keys.is_array()) fail(r.path("camera_path") + ": expected an array of keyframes");
+    for (size_t i = 0; i < keys.size(); ++i) {
+      ObjectReader key(keys[i], r.path("camera_path") + "[" + std::to_string(i) + "]");
+      CameraKey k{key.vec3("eye"), key.vec3("look_at"), key.vec3("up", Vec3{0, 1, 0})};
+      key.finish();
+      validate_camera(k.apply(scene.camera), r.path("camera_path") + "[" + std::to_string(i) + "]");
+      scene.camera_path.push_back(k);
+    }
+  }
   if (r.has("sun")) scene.sun = read_sun(ObjectReader(r.get("sun"), r.path("sun")));
   if (r.has("sky")) {
     ObjectReader sky(r.get("sky"), r.path("sky"));

@@ -60,9 +60,21 @@ struct RenderSettings {
   uint32_t seed = 0;              // varies every random stream (independent renders of one scene)
 };
 
+// One key of a camera path: where the camera is and what it looks at.
+struct CameraKey {
+  Vec3 eye, look_at, up{0, 1, 0};
+  CameraDesc apply(CameraDesc c) const {
+    c.eye = eye;
+    c.look_at = look_at;
+    c.up = up;
+    return c;
+  }
+};
+
 struct SceneDesc {
   std::filesystem::path file;
   CameraDesc camera;
+  std::vector<CameraKey> camera_path;  // keyframes for animations, optional
   std::vector<MeshDesc> meshes;
   std::vector<QuadLightDesc> quad_lights;
   SunDesc sun;

@@ -1,0 +1,140 @@
+/*
+ * cache_file.cpp: see cache_file.h.
+ */
+#include "cache/cache_file.h"
+
+#include <unistd.h>
+
+#include <cstring>
+#include <fstream>
+#include <vector>
+
+#include "scene/error.h"
+
+namespace icr {
+namespace {
+
+constexpr char kMagic[8] = {'I', 'C', 'R', 'C', 'A', 'C', 'H', 'E'};
+constexpr size_t kFloatsPerRecord = 3 + 3 + 3 + 1 + 9 + 9;
+constexpr size_t kRecordBytes = kFloatsPerRecord * 4 + 4;
+constexpr size_t kHeaderBytes = 8 + 4 + 8 + 8;
+
+uint64_t fnv1a(const uint8_t* data, size_t n, uint64_t h = 0xcbf29ce484222325ull) {
+  for (size_t i = 0; i < n; ++i) h = (h ^ data[i]) * 0x100000001b3ull;
+  return h;
+}
+
+template <class T>
+void put(std::vector<uint8_t>& out, T value) {
+  const auto* p = reinterpret_cast<const uint8_t*>(&value);
+  out.insert(out.end(), p, p + sizeof(T));
+}
+
+template <class T>
+T get(const uint8_t*& p) {
+  T value;
+  std::memcpy(&value, p, sizeof(T));
+  p += sizeof(T);
+  return value;
+}
+
+void put_vec(std::vector<uint8_t>& out, Vec3 v) {
+  put(out, v.x);
+  put(out, v.y);
+  put(out, v.z);
+}
+
+Vec3 get_vec(const uint8_t*& p) {
+  const float x = get<float>(p), y = get<float>(p), z = get<float>(p);
+  return {x, y, z};
+}
+
+}  // namespace
+
+uint64_t scene_fingerprint(const Scene& scene) {
+  uint64_t h = fnv1a(reinterpret_cast<const uint8_t*>(scene.positions.data()), scene.positions.size() * sizeof(Vec3));
+  h = fnv1a(reinterpret_cast<const uint8_t*>(scene.indices.data()), scene.indices.size() * sizeof(uint32_t), h);
+  for (const Material& m : scene.materials) {
+    h = fnv1a(reinterpret_cast<const uint8_t*>(&m.kd), sizeof(Vec3), h);
+    h = fnv1a(reinterpret_cast<const uint8_t*>(&m.ke), sizeof(Vec3), h);
+  }
+  return h;
+}
+
+void save_cache(const std::filesystem::path& path, const Octree& records, uint64_t fingerprint) {
+  std::vector<uint8_t> out(kMagic, kMagic + 8);
+  put(out, kCacheFileVersion);
+  put(out, fingerprint);
+  const size_t count_at = out.size();
+  put(out, uint64_t(0));
+  uint64_t count = 0;
+  records.for_each_record([&](uint32_t id) {
+    const Record r = records.record(id);
+    put_vec(out, r.position);
+    put_vec(out, r.normal);
+    put_vec(out, r.irradiance);
+    put(out, r.radius);
+    for (int c = 0; c < 3; ++c) put_vec(out, r.rot_grad[c]);
+    for (int c = 0; c < 3; ++c) put_vec(out, r.trans_grad[c]);
+    put(out, r.level);
+    ++count;
+  });
+  std::memcpy(out.data() + count_at, &count, sizeof count);
+  put(out, fnv1a(out.data(), out.size()));
+
+  const auto dir = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
+  const auto tmp = dir / ("." + path.filename().string() + ".tmp-" + std::to_string(getpid()));
+  {
+    std::ofstream file(tmp, std::ios::binary);
+    file.write(reinterpret_cast<const char*>(out.data()), std::streamsize(out.size()));
+    if (!file) {
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);
+      fail("--cache-out " + path.string() + ": cannot write");
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) fail("--cache-out " + path.string() + ": cannot rename into place");
+}
+
+uint64_t load_cache(const std::filesystem::path& path, IrradianceCache& cache, uint64_t fingerprint, float accuracy) {
+  const std::string where = "--cache-in " + path.string();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) fail(where + ": file not found");
+  std::ifstream file(path, std::ios::binary);
+  std::vector<uint8_t> data((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  if (data.size() < kHeaderBytes + 8 || std::memcmp(data.data(), kMagic, 8) != 0)
+    fail(where + ": not an icrender cache file");
+  const uint8_t* p = data.data() + 8;
+  const uint32_t version = get<uint32_t>(p);
+  if (version != kCacheFileVersion)
+    fail(where + ": cache file version " + std::to_string(version) + ", this icrender reads version " +
+         std::to_string(kCacheFileVersion));
+  const uint64_t file_scene = get<uint64_t>(p);
+  const uint64_t count = get<uint64_t>(p);
+  if (count > (data.size() - kHeaderBytes - 8) / kRecordBytes || data.size() != kHeaderBytes + count * kRecordBytes + 8)
+    fail(where + ": truncated or padded (" + std::to_string(data.size()) + " bytes for " + std::to_string(count) +
+         " records)");
+  uint64_t stored_sum;
+  std::memcpy(&stored_sum, data.data() + data.size() - 8, 8);
+  if (fnv1a(data.data(), data.size() - 8) != stored_sum) fail(where + ": checksum mismatch (the file is corrupt)");
+  if (file_scene != fingerprint) fail(where + ": the cache was computed for another scene");
+  for (uint64_t i = 0; i < count; ++i) {
+    Record r;
+    r.position = get_vec(p);
+    r.normal = get_vec(p);
+    r.irradiance = get_vec(p);
+    r.radius = get<float>(p);
+    for (int c = 0; c < 3; ++c) r.rot_grad[c] = get_vec(p);
+    for (int c = 0; c < 3; ++c) r.trans_grad[c] = get_vec(p);
+    r.level = get<uint32_t>(p);
+    if (!is_finite(r.position) || !is_finite(r.irradiance) || !(r.radius > 0) || !std::isfinite(r.radius))
+      fail(where + ": record " + std::to_string(i) + " holds invalid values");
+    cache.insert(r, accuracy * r.radius);
+  }
+  cache.end_frame();
+  return count;
+}
+
+}  // namespace icr

@@ -1,0 +1,30 @@
+/*
+ * cache_file.h: saving and loading an irradiance cache (--cache-out, --cache-in), so that a
+ * later render or a second run of an animation starts warm.
+ *
+ * Layout (little-endian): magic "ICRCACHE", format version (u32), scene fingerprint (u64),
+ * record count (u64), then per record its fields as floats (position, normal, irradiance,
+ * radius, gradients) and its bounce level, then an FNV-1a checksum (u64) of everything before
+ * it. A truncated, corrupt or foreign file, or one from another scene or version, is refused
+ * with an InputError naming the file. Saving writes a temporary file and renames it.
+ */
+#pragma once
+#include <cstdint>
+#include <filesystem>
+
+#include "cache/cache.h"
+#include "scene/scene.h"
+
+namespace icr {
+
+constexpr uint32_t kCacheFileVersion = 1;
+
+// A hash of the scene's geometry and materials: records only make sense in their own scene.
+uint64_t scene_fingerprint(const Scene& scene);
+
+void save_cache(const std::filesystem::path& path, const Octree& records, uint64_t fingerprint);
+// Inserts every record of the file into `cache`; returns how many. `accuracy` turns each
+// record's radius back into its influence radius.
+uint64_t load_cache(const std::filesystem::path& path, IrradianceCache& cache, uint64_t fingerprint, float accuracy);
+
+}  // namespace icr
