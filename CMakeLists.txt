@@ -18,6 +18,11 @@ if(ICRENDER_TSAN)
   add_compile_options(-fsanitize=thread -g -O1)
   add_link_options(-fsanitize=thread)
 endif()
+option(ICRENDER_FUZZ "Build the libFuzzer targets (clang) with ASan + UBSan" OFF)
+if(ICRENDER_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g -O1)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(ICRENDER_ASAN)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -g -O1)
   add_link_options(-fsanitize=address,undefined)
@@ -72,6 +77,10 @@ target_compile_definitions(icrender_core PUBLIC
 
 add_executable(icrender src/cli/main.cpp)
 target_link_libraries(icrender PRIVATE icrender_core CLI11::CLI11)
+
+if(ICRENDER_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 option(ICRENDER_TESTS "Build the tests" ON)
 if(ICRENDER_TESTS)

@@ -98,12 +98,8 @@ void save_cache(const std::filesystem::path& path, const Octree& records, uint64
   if (ec) fail("--cache-out " + path.string() + ": cannot rename into place");
 }
 
-uint64_t load_cache(const std::filesystem::path& path, IrradianceCache& cache, uint64_t fingerprint, float accuracy) {
-  const std::string where = "--cache-in " + path.string();
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) fail(where + ": file not found");
-  std::ifstream file(path, std::ios::binary);
-  std::vector<uint8_t> data((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+uint64_t read_cache_bytes(const std::vector<uint8_t>& data, uint64_t fingerprint, const std::string& where,
+                          const std::function<void(const Record&)>& on_record) {
   if (data.size() < kHeaderBytes + 8 || std::memcmp(data.data(), kMagic, 8) != 0)
     fail(where + ": not an icrender cache file");
   const uint8_t* p = data.data() + 8;
@@ -120,8 +116,9 @@ uint64_t load_cache(const std::filesystem::path& path, IrradianceCache& cache, u
   std::memcpy(&stored_sum, data.data() + data.size() - 8, 8);
   if (fnv1a(data.data(), data.size() - 8) != stored_sum) fail(where + ": checksum mismatch (the file is corrupt)");
   if (file_scene != fingerprint) fail(where + ": the cache was computed for another scene");
+  std::vector<Record> records(count);
   for (uint64_t i = 0; i < count; ++i) {
-    Record r;
+    Record& r = records[i];
     r.position = get_vec(p);
     r.normal = get_vec(p);
     r.irradiance = get_vec(p);
@@ -129,10 +126,25 @@ uint64_t load_cache(const std::filesystem::path& path, IrradianceCache& cache, u
     for (int c = 0; c < 3; ++c) r.rot_grad[c] = get_vec(p);
     for (int c = 0; c < 3; ++c) r.trans_grad[c] = get_vec(p);
     r.level = get<uint32_t>(p);
-    if (!is_finite(r.position) || !is_finite(r.irradiance) || !(r.radius > 0) || !std::isfinite(r.radius))
+    bool finite = is_finite(r.position) && is_finite(r.normal) && is_finite(r.irradiance) && std::isfinite(r.radius);
+    for (int c = 0; c < 3; ++c) finite = finite && is_finite(r.rot_grad[c]) && is_finite(r.trans_grad[c]);
+    if (!finite || !(r.radius > 0) || std::fabs(length(r.normal) - 1) > 1e-3f || r.level > 64)
       fail(where + ": record " + std::to_string(i) + " holds invalid values");
-    cache.insert(r, accuracy * r.radius);
   }
+  for (const Record& r : records) on_record(r);  // only once the whole file is known good
+  return count;
+}
+
+uint64_t load_cache(const std::filesystem::path& path, IrradianceCache& cache, uint64_t fingerprint, float accuracy) {
+  const std::string where = "--cache-in " + path.string();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) fail(where + ": file not found");
+  std::ifstream file(path, std::ios::binary);
+  if (!file) fail(where + ": cannot open");
+  const std::vector<uint8_t> data((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  const uint64_t count = read_cache_bytes(data, fingerprint, where, [&](const Record& r) {
+    cache.insert(r, accuracy * r.radius);
+  });
   cache.end_frame();
   return count;
 }

@@ -11,6 +11,9 @@
 #pragma once
 #include <cstdint>
 #include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
 
 #include "cache/cache.h"
 #include "scene/scene.h"
@@ -26,5 +29,10 @@ void save_cache(const std::filesystem::path& path, const Octree& records, uint64
 // Inserts every record of the file into `cache`; returns how many. `accuracy` turns each
 // record's radius back into its influence radius.
 uint64_t load_cache(const std::filesystem::path& path, IrradianceCache& cache, uint64_t fingerprint, float accuracy);
+
+// The reader behind load_cache on bytes in memory (also the fuzzing entry point): validates
+// everything, then calls on_record for each record. `where` prefixes error messages.
+uint64_t read_cache_bytes(const std::vector<uint8_t>& data, uint64_t fingerprint, const std::string& where,
+                          const std::function<void(const Record&)>& on_record);
 
 }  // namespace icr
