@@ -1,6 +1,9 @@
 """perflib.py: shared helpers for the perf/ scripts: locating the binary, running renders with
 --stats, medians, machine facts and Markdown/CSV output. Runs are interleaved variant by
-variant so that a noisy neighbour slows every variant alike; results are medians."""
+variant so that a noisy neighbour slows every variant alike; results are medians.
+
+ICRENDER_BUILD names the build folder (default: the repository's build/); renders run with the
+repository root as working directory, so meshes resolve through ../shared/scenes."""
 import csv
 import datetime
 import json
@@ -38,25 +41,50 @@ def machine_header():
     return "%s, %d cores, %s" % (cpu, os.cpu_count(), datetime.datetime.now().strftime("%Y-%m-%d %H:%M"))
 
 
-def render(scene, args, out_dir):
-    """Runs one render; returns its --stats JSON."""
+def require_binary():
+    """Exits with a clear message when the icrender binary is not built."""
+    if not (os.path.isfile(BIN) and os.access(BIN, os.X_OK)):
+        sys.exit("perf: no icrender binary at %s. Build it (cmake -S . -B build-perf -DCMAKE_BUILD_TYPE=Release && "
+                 "cmake --build build-perf -j2) and point ICRENDER_BUILD at the build folder." % BIN)
+
+
+def load_average():
+    """The 1/5/15-minute load averages as a string, e.g. '1.92 2.10 2.31'."""
+    try:
+        return "%.2f %.2f %.2f" % os.getloadavg()
+    except OSError:
+        return "n/a"
+
+
+class RenderError(RuntimeError):
+    pass
+
+
+def render(scene, args, out_dir, image="image.exr", fatal=True):
+    """Runs one render; returns its --stats JSON. On failure: exits (fatal) or raises RenderError."""
     stats = os.path.join(out_dir, "stats.json")
-    image = os.path.join(out_dir, "image.exr")
+    image = os.path.join(out_dir, image)
     cmd = [BIN, "render", os.path.join(ROOT, scene), "-o", image, "--stats", stats, "--quiet"] + list(args)
-    result = subprocess.run(cmd, capture_output=True, text=True)
+    result = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
     if result.returncode != 0:
-        sys.exit("perf: %s failed: %s" % (" ".join(cmd), result.stderr.strip()))
+        message = "perf: %s failed (exit %d): %s" % (" ".join(cmd), result.returncode, result.stderr.strip())
+        if fatal:
+            sys.exit(message)
+        raise RenderError(message)
     with open(stats) as f:
         return json.load(f)
 
 
-def interleaved(scene, configs, runs, extra=()):
-    """configs: {name: [args]}. Returns {name: [stats of each run]}, alternating configs."""
+def interleaved(scene, configs, runs, extra=(), fatal=True, progress=None):
+    """configs: {name: [args]}. Returns {name: [stats of each run]}, alternating configs run by
+    run (A B C A B C ...). progress: an optional label; each render is then logged to stderr."""
     results = {name: [] for name in configs}
     with tempfile.TemporaryDirectory() as tmp:
-        for _ in range(runs):
+        for run in range(runs):
             for name, args in configs.items():
-                results[name].append(render(scene, list(args) + list(extra), tmp))
+                if progress:
+                    print("perf: %s run %d/%d %s" % (progress, run + 1, runs, name), file=sys.stderr, flush=True)
+                results[name].append(render(scene, list(args) + list(extra), tmp, fatal=fatal))
     return results
 
 
@@ -64,26 +92,62 @@ def median(values):
     return statistics.median(values)
 
 
-def write_table(path_base, header, rows, title):
-    os.makedirs(os.path.dirname(path_base), exist_ok=True)
-    with open(path_base + ".csv", "w", newline="") as f:
+def markdown_table(header, rows):
+    text = "| " + " | ".join(str(c) for c in header) + " |\n"
+    text += "|" + "---|" * len(header) + "\n"
+    for row in rows:
+        text += "| " + " | ".join(str(c) for c in row) + " |\n"
+    return text
+
+
+def write_csv(path, header, rows):
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(header)
         w.writerows(rows)
+
+
+def write_table(path_base, header, rows, title, notes=()):
+    write_csv(path_base + ".csv", header, rows)
     with open(path_base + ".md", "w") as f:
         f.write("# %s\n\n%s\n\n" % (title, machine_header()))
-        f.write("| " + " | ".join(header) + " |\n")
-        f.write("|" + "---|" * len(header) + "\n")
-        for row in rows:
-            f.write("| " + " | ".join(str(c) for c in row) + " |\n")
+        for note in notes:
+            f.write(note + "\n\n")
+        f.write(markdown_table(header, rows))
     print(open(path_base + ".md").read())
 
 
-def scene_available(scene):
+def asset_folders():
+    """The renderer's mesh search path, as seen from the repository root (see src/scene/assets.cpp)."""
+    folders = [d for d in os.environ.get("ICRENDER_ASSETS", "").split(":") if d]
+    folders.append(os.path.join(ROOT, "..", "shared", "scenes"))
+    return folders
+
+
+def missing_meshes(scene):
+    """The mesh files of a scene file that cannot be found (the scene file itself if it is absent
+    or unreadable), resolved like the renderer does: beside the scene file, then the asset path."""
+    path = os.path.join(ROOT, scene)
     try:
-        with open(os.path.join(ROOT, scene)) as f:
-            text = f.read()
-    except OSError:
-        return False
-    shared = os.path.join(ROOT, "..", "shared", "scenes")
-    return "../data/" in text or os.path.isdir(shared)
+        with open(path) as f:
+            desc = json.load(f)
+    except (OSError, ValueError) as e:
+        return ["%s (%s)" % (scene, e.__class__.__name__)]
+    missing = []
+    for mesh in desc.get("meshes", []):
+        name = mesh.get("file", "") if isinstance(mesh, dict) else ""
+        places = [name] if os.path.isabs(name) else \
+            [os.path.join(os.path.dirname(path), name)] + [os.path.join(d, name) for d in asset_folders()]
+        if not any(os.path.isfile(p) for p in places):
+            missing.append(name)
+    return missing
+
+
+def scene_available(scene, name=None):
+    """True when the scene file and all its meshes are there; otherwise prints why it is skipped."""
+    missing = missing_meshes(scene)
+    if missing:
+        print("perf: skipping %s: %s not found (meshes resolve beside the scene file, in ICRENDER_ASSETS "
+              "and in ../shared/scenes)" % (name or scene, ", ".join(missing)), file=sys.stderr)
+    return not missing

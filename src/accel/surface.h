@@ -16,7 +16,9 @@ struct SurfacePoint {
   uint32_t tri = 0;
 };
 
-inline SurfacePoint make_surface(const Scene& scene, const Hit& hit, Vec3 ray_dir) {
+// `detail`: full texture detail for camera hits, coarse for secondary hits (see texture.h).
+inline SurfacePoint make_surface(const Scene& scene, const Hit& hit, Vec3 ray_dir,
+                                 Texture::Detail detail = Texture::Detail::full) {
   SurfacePoint s;
   s.p = hit.position;
   s.tri = hit.tri;
@@ -25,7 +27,7 @@ inline SurfacePoint make_surface(const Scene& scene, const Hit& hit, Vec3 ray_di
   Vec3 ns = scene.shading_normal(hit.tri, hit.b1, hit.b2);
   if (dot(ns, s.ng) < 0) ns = -ns;
   s.ns = ns;
-  s.albedo = scene.albedo(hit.tri, hit.b1, hit.b2);
+  s.albedo = scene.albedo(hit.tri, hit.b1, hit.b2, detail);
   return s;
 }
 

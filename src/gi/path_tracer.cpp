@@ -18,7 +18,7 @@ Vec3 path_indirect_irradiance(const ShadingContext& ctx, const SurfacePoint& sta
     if (dot(dir, sp.ng) <= 0) break;
     Hit hit;
     if (!ctx.accel.intersect(ctx.accel.offset_origin(sp.p, sp.ng, dir), dir, 1e30f, hit, RayKind::path, counts)) break;
-    const SurfacePoint h = make_surface(ctx.scene, hit, dir);
+    const SurfacePoint h = make_surface(ctx.scene, hit, dir, Texture::Detail::coarse);
     if (max_component(h.albedo) <= 0) break;
     const LightSample ls{rng.uniform(), rng.uniform(), rng.uniform()};
     const Vec3 reflect = h.albedo * (1.0f / kPi);

@@ -57,7 +57,7 @@ void gather_hemisphere_rows(const ShadingContext& ctx, const SurfacePoint& sp, u
       if (!ctx.accel.intersect(ctx.accel.offset_origin(sp.p, sp.ng, dir), dir, 1e30f, hit, RayKind::hemisphere, counts))
         continue;
       out.distance[s] = hit.t;
-      const SurfacePoint h = make_surface(ctx.scene, hit, dir);
+      const SurfacePoint h = make_surface(ctx.scene, hit, dir, Texture::Detail::coarse);
       if (max_component(h.albedo) <= 0) continue;
       const LightSample ls{rng.uniform(), rng.uniform(), rng.uniform()};
       Vec3 e = ctx.lights.irradiance(h.p, h.ns, h.ng, ls, counts);

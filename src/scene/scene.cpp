@@ -37,14 +37,14 @@ void append_quad_light(Scene& scene, const QuadLightDesc& quad, size_t index) {
 
 }  // namespace
 
-Vec3 Scene::albedo(size_t tri, float b1, float b2) const {
+Vec3 Scene::albedo(size_t tri, float b1, float b2, Texture::Detail detail) const {
   const Material& m = materials[tri_material[tri]];
   if (m.kd_texture < 0 || !tri_has_uv[tri]) return m.kd;
   const float* uv = &corner_uv[6 * tri];
   const float b0 = 1 - b1 - b2;
   const float u = b0 * uv[0] + b1 * uv[2] + b2 * uv[4];
   const float v = b0 * uv[1] + b1 * uv[3] + b2 * uv[5];
-  return vmin(textures[size_t(m.kd_texture)].bilinear(u, v), Vec3(0.999f));
+  return vmin(textures[size_t(m.kd_texture)].bilinear(u, v, detail), Vec3(0.999f));
 }
 
 Vec3 Scene::geometric_normal(size_t tri) const {

@@ -44,7 +44,7 @@ struct Scene {
 
   size_t triangle_count() const { return tri_material.size(); }
   Vec3 vertex(size_t tri, int corner) const { return positions[indices[3 * tri + size_t(corner)]]; }
-  Vec3 albedo(size_t tri, float b1, float b2) const;
+  Vec3 albedo(size_t tri, float b1, float b2, Texture::Detail detail = Texture::Detail::full) const;
   Vec3 geometric_normal(size_t tri) const;  // unit, counter-clockwise winding
   Vec3 shading_normal(size_t tri, float b1, float b2) const;
 };

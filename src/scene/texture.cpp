@@ -38,8 +38,8 @@ Texture Texture::load(const std::filesystem::path& path, const std::string& refe
   const bool encoded = spec.format.basetype == OIIO::TypeDesc::UINT8 ||
                        spec.format.basetype == OIIO::TypeDesc::UINT16;
   Texture tex;
-  tex.width_ = spec.width;
-  tex.height_ = spec.height;
+  tex.full_.width = spec.width;
+  tex.full_.height = spec.height;
   // In strips, so a file with too little data fails before the full allocation.
   std::vector<float> raw;
   for (int y0 = 0; y0 < spec.height; y0 += kStripRows) {
@@ -47,26 +47,49 @@ Texture Texture::load(const std::filesystem::path& path, const std::string& refe
     raw.assign(size_t(y1 - y0) * size_t(spec.width) * size_t(channels), 0.0f);
     if (!input->read_scanlines(0, 0, spec.y + y0, spec.y + y1, 0, 0, channels, OIIO::TypeDesc::FLOAT, raw.data()))
       fail(referrer + ": cannot decode texture " + name + ": " + input->geterror());
-    if (y0 == 0) tex.pixels_.reserve(size_t(spec.width) * size_t(spec.height));  // the data is there
+    if (y0 == 0) tex.full_.pixels.reserve(size_t(spec.width) * size_t(spec.height));  // the data is there
     for (size_t i = 0; i < raw.size() / size_t(channels); ++i) {
       const float* p = &raw[i * size_t(channels)];
       Vec3 c = channels >= 3 ? Vec3(p[0], p[1], p[2]) : Vec3(p[0]);
       if (encoded) c = {srgb_to_linear(c.x), srgb_to_linear(c.y), srgb_to_linear(c.z)};
       if (!is_finite(c)) c = Vec3(0);  // NaN or infinite texels in float images would poison the render
-      tex.pixels_.push_back(vmax(c, Vec3(0)));
+      tex.full_.pixels.push_back(vmax(c, Vec3(0)));
     }
   }
+  tex.coarse_ = tex.full_.box_filtered(kCoarseSide);
   return tex;
 }
 
-Vec3 Texture::bilinear(float u, float v) const {
-  const float x = (u - std::floor(u)) * float(width_) - 0.5f;
-  const float y = (1.0f - (v - std::floor(v))) * float(height_) - 0.5f;
+Texture::Level Texture::Level::box_filtered(int max_side) const {
+  const int factor_x = std::max(1, (width + max_side - 1) / max_side);
+  const int factor_y = std::max(1, (height + max_side - 1) / max_side);
+  Level out;
+  out.width = std::max(1, width / factor_x);
+  out.height = std::max(1, height / factor_y);
+  out.pixels.resize(size_t(out.width) * size_t(out.height));
+  for (int y = 0; y < out.height; ++y)
+    for (int x = 0; x < out.width; ++x) {
+      Vec3 sum(0);
+      int n = 0;
+      for (int sy = y * factor_y; sy < std::min(height, (y + 1) * factor_y); ++sy)
+        for (int sx = x * factor_x; sx < std::min(width, (x + 1) * factor_x); ++sx, ++n) sum += texel(sx, sy);
+      out.pixels[size_t(y) * size_t(out.width) + size_t(x)] = sum / float(std::max(1, n));
+    }
+  return out;
+}
+
+Vec3 Texture::bilinear(float u, float v, Detail detail) const {
+  return (detail == Detail::coarse ? coarse_ : full_).bilinear(u, v);
+}
+
+Vec3 Texture::Level::bilinear(float u, float v) const {
+  const float x = (u - std::floor(u)) * float(width) - 0.5f;
+  const float y = (1.0f - (v - std::floor(v))) * float(height) - 0.5f;
   const float fx = std::floor(x), fy = std::floor(y);
   const float tx = x - fx, ty = y - fy;
   auto wrap = [](int i, int n) { return ((i % n) + n) % n; };
-  const int x0 = wrap(int(fx), width_), x1 = wrap(int(fx) + 1, width_);
-  const int y0 = wrap(int(fy), height_), y1 = wrap(int(fy) + 1, height_);
+  const int x0 = wrap(int(fx), width), x1 = wrap(int(fx) + 1, width);
+  const int y0 = wrap(int(fy), height), y1 = wrap(int(fy) + 1, height);
   return (texel(x0, y0) * (1 - tx) + texel(x1, y0) * tx) * (1 - ty) +
          (texel(x0, y1) * (1 - tx) + texel(x1, y1) * tx) * ty;
 }

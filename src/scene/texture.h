@@ -2,6 +2,9 @@
  * texture.h: an RGB texture held in linear floats, read once with OpenImageIO.
  * 8-bit images (JPG, PNG) are sRGB-decoded on load; float images are taken as linear.
  * Lookups are bilinear with repeat wrapping; v = 0 is the bottom row (OBJ convention).
+ * Besides the full image it keeps a box-filtered copy of at most kCoarseSide texels a side for
+ * secondary rays: a record averages hundreds of hemisphere hits, so texel detail there is
+ * invisible, while random reads into a large texture cost a cache miss each.
  */
 #pragma once
 #include <filesystem>
@@ -15,14 +18,22 @@ class Texture {
  public:
   // Throws InputError naming `path` (and `referrer`) when the file cannot be read.
   static Texture load(const std::filesystem::path& path, const std::string& referrer);
-  Vec3 bilinear(float u, float v) const;
-  int width() const { return width_; }
-  int height() const { return height_; }
+  enum class Detail { full, coarse };
+  static constexpr int kCoarseSide = 64;
+
+  Vec3 bilinear(float u, float v, Detail detail = Detail::full) const;
+  int width() const { return full_.width; }
+  int height() const { return full_.height; }
 
  private:
-  Vec3 texel(int x, int y) const { return pixels_[size_t(y) * size_t(width_) + size_t(x)]; }
-  int width_ = 0, height_ = 0;
-  std::vector<Vec3> pixels_;
+  struct Level {
+    int width = 0, height = 0;
+    std::vector<Vec3> pixels;
+    Vec3 texel(int x, int y) const { return pixels[size_t(y) * size_t(width) + size_t(x)]; }
+    Vec3 bilinear(float u, float v) const;
+    Level box_filtered(int max_side) const;
+  };
+  Level full_, coarse_;
 };
 
 float srgb_to_linear(float c);
