@@ -114,6 +114,24 @@ std::string garbage_bytes() {
   return bytes;
 }
 
+// --- Irradiance-cache files (--cache-in) made in code ---
+
+uint64_t fnv1a(const std::string& bytes) {
+  uint64_t h = 0xcbf29ce484222325ull;
+  for (const unsigned char b : bytes) h = (h ^ b) * 0x100000001b3ull;
+  return h;
+}
+template <class T>
+std::string raw(T value) {
+  return std::string(reinterpret_cast<const char*>(&value), sizeof value);
+}
+// magic, version, scene fingerprint, record count, `body`, then the checksum (or `bad_sum`).
+std::string cache_file(uint32_t version, uint64_t fingerprint, uint64_t count, const std::string& body,
+                       bool bad_sum = false) {
+  const std::string head = std::string("ICRCACHE") + raw(version) + raw(fingerprint) + raw(count) + body;
+  return head + raw(fnv1a(head) + (bad_sum ? 1 : 0));
+}
+
 struct Case {
   std::string name;
   Files files;         // written over the defaults (scene.json and m.obj, both good)
@@ -211,6 +229,21 @@ std::vector<Case> cases() {
        "", "", "e.obj: empty mesh"},
       // --- Command-line options ---
       {"threads_zero", {}, "", "--threads 0", "--threads: 0 is out of range"},
+      // --- Saved irradiance caches (--cache-in) ---
+      {"cache_file_missing", {}, "", "--cache-in {d}/none.cache", "none.cache: file not found"},
+      {"cache_file_foreign", {{"c.cache", "this is not a cache"}}, "", "--cache-in {d}/c.cache", "not an icrender cache file"},
+      {"cache_file_other_version", {{"c.cache", cache_file(99, 1, 0, "")}}, "", "--cache-in {d}/c.cache",
+       "cache file version 99"},
+      {"cache_file_truncated", {{"c.cache", cache_file(1, 1, 5, std::string(40, 'x'))}}, "", "--cache-in {d}/c.cache",
+       "truncated"},
+      {"cache_file_corrupt", {{"c.cache", cache_file(1, 1, 0, "", true)}}, "", "--cache-in {d}/c.cache",
+       "checksum mismatch"},
+      {"cache_file_other_scene", {{"c.cache", cache_file(1, 1234, 0, "")}}, "", "--cache-in {d}/c.cache",
+       "computed for another scene"},
+      {"cache_out_in_missing_folder", {}, "", "--cache-out {d}/nodir/c.cache", "--cache-out"},
+      // --- The cache's memory cap ---
+      {"cache_memory_cap", {}, "", "--cache-mb 1 --width 400 --height 300 --min-spacing 0.01 --max-spacing 0.02",
+       "memory cap"},
       {"threads_text", {}, "", "--threads abc", "--threads: 'abc' is not an integer"},
       {"threads_huge", {}, "", "--threads 99999999999999999999", "--threads"},
       {"cache_unknown", {}, "", "--cache xyz", "--cache"},

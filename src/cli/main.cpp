@@ -26,6 +26,7 @@
 #include <tbb/version.h>
 
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include "cache/cache_file.h"
 #include "render/animation.h"
@@ -192,7 +193,7 @@ int run_render(const Options& o) {
   options.cache = variant;
   options.tile = o.tile;
   options.cache_max_bytes = size_t(o.cache_mb) << 20;
-  options.progress = !o.quiet;
+  options.progress = !o.quiet && isatty(STDERR_FILENO);  // a progress line only on a terminal
   Renderer renderer(scene, options);  // runs its frames in an arena of options.threads
   if (renderer.lights().empty())
     std::cerr << "icrender: warning: " << o.scene << ": the scene has no light; the image will be black\n";
