@@ -37,6 +37,7 @@ class LwCache final : public IrradianceCache {
   }
   void end_frame() override {
     const auto start = std::chrono::steady_clock::now();
+    peak_local_bytes_ = std::max(peak_local_bytes_, local_bytes());
     OctreeCounters counters;
     for (Local& local : locals_) {
       if (!local.tree) continue;
@@ -56,26 +57,31 @@ class LwCache final : public IrradianceCache {
     s.records = global_->records_reserved();
     s.records_inserted = merged_;
     s.records_lost = lost_records(*global_);
-    s.cache_bytes = global_->bytes();
+    // Global plus the most the local caches held at once: LW's memory grows with the threads.
+    s.cache_bytes = global_->bytes() + std::max(peak_local_bytes_, local_bytes());
     s.merge_s = merge_seconds_;
     for (const Local& local : locals_) {
       s.records_inserted += local.tree ? local.tree->records_reserved() : 0;
       s.records += local.tree ? local.tree->records_reserved() : 0;
       s.records_lost += local.tree ? lost_records(*local.tree) : 0;
-      s.cache_bytes += local.peak_bytes();
       s.records_per_thread.push_back(local.records_total);
     }
     return s;
   }
 
  private:
+  size_t local_bytes() const {
+    size_t n = 0;
+    for (const Local& local : locals_) n += local.tree ? local.tree->bytes() : 0;
+    return n;
+  }
+
   struct Local {
     explicit Local(const CacheConfig&) {}
     std::unique_ptr<Octree> tree;
     std::vector<float> influence;
     uint64_t records_total = 0;
     OctreeCounters counters;
-    size_t peak_bytes() const { return tree ? tree->bytes() : 0; }
   };
 
   CacheConfig config_;
@@ -83,6 +89,7 @@ class LwCache final : public IrradianceCache {
   tbb::enumerable_thread_specific<Local> locals_;
   uint64_t merged_ = 0;
   double merge_seconds_ = 0;
+  size_t peak_local_bytes_ = 0;
 };
 
 }  // namespace

@@ -322,7 +322,7 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     std::fprintf(stderr, "icrender: error: %s\n", one_line(e.what()).c_str());
   } catch (const CacheFull& e) {
-    std::fprintf(stderr, "icrender: error: %s (raise --cache-mb)\n", one_line(e.what()).c_str());
+    std::fprintf(stderr, "icrender: error: --cache-mb %d: %s; raise --cache-mb\n", o.cache_mb, one_line(e.what()).c_str());
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "icrender: error: out of memory\n");
   } catch (const std::exception& e) {
