@@ -96,11 +96,12 @@ void check_variant(CacheVariant variant, int threads, uint32_t per_thread, doubl
   Outcome out;
   hammer(*cache, threads, per_thread, config.accuracy, out, soak_seconds);
   cache->end_frame();
-  const uint64_t inserted = out.inserted.load();
+  const uint64_t inserted = out.inserted.load(std::memory_order_relaxed);  // relaxed: the workers have been joined
   SCOPED_TRACE(std::string(variant_name(variant)) + " at " + std::to_string(threads) + " threads, " +
                std::to_string(inserted) + " inserts");
 
-  EXPECT_EQ(out.own_missed.load(), 0u) << "a thread did not find a record it had just inserted";
+  EXPECT_EQ(out.own_missed.load(std::memory_order_relaxed), 0u)  // relaxed: after the join
+      << "a thread did not find a record it had just inserted";
   const CacheStats stats = cache->stats();
   EXPECT_EQ(stats.records, inserted);
   EXPECT_EQ(stats.records_lost, 0u);

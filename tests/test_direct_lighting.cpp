@@ -19,14 +19,14 @@ namespace {
 const Vec3 kLight[4] = {{343, 548.3f, 332}, {213, 548.3f, 332}, {213, 548.3f, 227}, {343, 548.3f, 227}};
 const Vec3 kRadiance{17, 12, 4};
 
-Vec3 lambert_polygon_irradiance(Vec3 p, Vec3 n) {
+Vec3 lambert_polygon_irradiance(Vec3 p, Vec3 n, const Vec3* polygon = kLight, Vec3 radiance = kRadiance) {
   double sum = 0;
   for (int i = 0; i < 4; ++i) {
-    const Vec3 a = normalize(kLight[i] - p), b = normalize(kLight[(i + 1) % 4] - p);
+    const Vec3 a = normalize(polygon[i] - p), b = normalize(polygon[(i + 1) % 4] - p);
     const double angle = std::acos(std::clamp(double(dot(a, b)), -1.0, 1.0));
     sum += angle * double(dot(n, normalize(cross(a, b))));
   }
-  return kRadiance * float(std::fabs(sum) / 2);
+  return radiance * float(std::fabs(sum) / 2);
 }
 
 Vec3 estimated_irradiance(const Lights& lights, Vec3 p, Vec3 n) {
@@ -75,6 +75,27 @@ TEST(DirectLighting, PointsFacingAwayOrShadowedGetNoLight) {
   EXPECT_EQ(max_component(estimated_irradiance(lights, {278, 548.6f, 280}, {0, -1, 0})), 0.0f);
   // Inside the tall block's shadow volume: the floor under the block.
   EXPECT_EQ(max_component(estimated_irradiance(lights, {370, 0.5f, 350}, {0, 1, 0})), 0.0f);
+}
+
+// Ray offsets grow with the scene's coordinates; a shadow ray must still stop short of the
+// light it aims at, or a point close to a light in a large scene is shadowed by the light itself.
+TEST(DirectLighting, NoSelfShadowingNearALightInALargeScene) {
+  test::TempDir dir;
+  dir.write("floor.obj", "v -100 0 -100\nv 100 0 -100\nv 100 0 100\nv -100 0 100\nf 1 3 2\nf 1 4 3\n");
+  const auto file = dir.write("big.json", R"({
+    "camera": {"eye": [0, 0.5, 3], "look_at": [0, 0.5, 0], "fov": 40, "width": 8, "height": 8},
+    "meshes": [{"file": "floor.obj", "default_kd": [0.5, 0.5, 0.5]}],
+    "quad_lights": [{"corner": [-0.5, 1, -0.5], "edge_u": [1, 0, 0], "edge_v": [0, 0, 1], "radiance": [3, 3, 3]}]
+  })");
+  const Scene scene = load_scene(test::load_desc(file));
+  const Accel accel(scene);
+  const Lights lights(scene, accel);
+  const Vec3 quad[4] = {{-0.5f, 1, -0.5f}, {-0.5f, 1, 0.5f}, {0.5f, 1, 0.5f}, {0.5f, 1, -0.5f}};
+  for (Vec3 p : {Vec3(0, 0, 0), Vec3(0.3f, 0, -0.2f), Vec3(0.2f, 0.5f, 0)}) {
+    const Vec3 expected = lambert_polygon_irradiance(p, {0, 1, 0}, quad, Vec3(3));
+    const Vec3 got = estimated_irradiance(lights, p, {0, 1, 0});
+    EXPECT_NEAR(got.y, expected.y, 0.005f * expected.y) << "at height " << p.y;
+  }
 }
 
 }  // namespace

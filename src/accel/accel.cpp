@@ -53,6 +53,15 @@ Vec3 Accel::offset_origin(Vec3 p, Vec3 n, Vec3 dir) const {
   return p + n * (side * offset_scale_);
 }
 
+bool Accel::segment_occluded(Vec3 p, Vec3 n, Vec3 q, RayKind kind, RayCounts& counts) const {
+  const Vec3 origin = offset_origin(p, n, q - p);
+  const Vec3 to = q - origin;
+  const float dist = length(to);
+  const float tfar = dist * (1 - 1e-5f) - 2 * offset_scale_;
+  if (!(tfar > 0)) return false;  // q is within the offset: nothing fits between
+  return occluded(origin, to / dist, tfar, kind, counts);
+}
+
 bool Accel::intersect(Vec3 o, Vec3 d, float tfar, Hit& hit, RayKind kind, RayCounts& counts) const {
   if (!valid_direction(d) || !is_finite(o)) return false;
   counts.add(kind);

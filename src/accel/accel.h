@@ -44,6 +44,9 @@ class Accel {
   bool occluded(Vec3 origin, Vec3 dir, float tfar, RayKind kind, RayCounts& counts) const;
   // A ray origin just off the surface on the side that `dir` leaves towards.
   Vec3 offset_origin(Vec3 p, Vec3 geometric_normal, Vec3 dir) const;
+  // True if anything blocks the segment from `p` (offset off its surface) to the point `q` on
+  // another surface; the segment stops an offset short of q so q's own surface never counts.
+  bool segment_occluded(Vec3 p, Vec3 geometric_normal, Vec3 q, RayKind kind, RayCounts& counts) const;
 
  private:
   const Scene& scene_;

@@ -71,8 +71,7 @@ Vec3 Lights::area_irradiance(Vec3 p, Vec3 n, Vec3 ng, const LightSample& s, RayC
   const float cos_surface = dot(n, wi);
   const float cos_light = -dot(scene_.geometric_normal(em.tri), wi);
   if (cos_surface <= 0 || cos_light <= 0 || dot(ng, wi) <= 0) return Vec3(0);
-  const Vec3 origin = accel_.offset_origin(p, ng, wi);
-  if (accel_.occluded(origin, wi, dist * (1 - 1e-4f), RayKind::shadow, counts)) return Vec3(0);
+  if (accel_.segment_occluded(p, ng, q, RayKind::shadow, counts)) return Vec3(0);
   const Vec3 ke = scene_.materials[scene_.tri_material[em.tri]].ke;
   const float pdf = pmf_[size_t(&em - emitters_.data())] / em.area;  // per unit area
   return ke * (cos_surface * cos_light / (dist2 * pdf));
