@@ -107,5 +107,25 @@ TEST(Furnace, PathReferenceTwoBounces) {
   expect_uniform(test::render_desc(furnace_scene(dir, "path", 2)).film, expected_radiance(2), 0.01f);
 }
 
+// A floor under a uniform sky of radiance L: it sees nothing but sky, so E = pi L exactly and
+// the floor's radiance is rho L, whether the sky is sampled directly (--gi none), arrives
+// through the cache's escaping hemisphere rays (--gi ic) or through escaping paths.
+TEST(Furnace, FloorUnderUniformSky) {
+  for (const char* gi : {"none", "ic", "path"}) {
+    test::TempDir dir;
+    dir.write("floor.obj", "v -50 0 -50\nv 50 0 -50\nv 50 0 50\nv -50 0 50\nf 1 3 2\nf 1 4 3\n");
+    const auto file = dir.write("sky.json", std::string(R"({
+      "camera": {"eye": [0, 2, 0.01], "look_at": [0, 0, 0], "fov": 40, "width": 32, "height": 24},
+      "meshes": [{"file": "floor.obj", "default_kd": [0.5, 0.5, 0.5]}],
+      "sky": {"radiance": [0.8, 0.8, 0.8]},
+      "render": {"gi": ")") + gi + R"(", "spp": 4, "path_spp": 4, "rays_per_record": 128}
+    })");
+    const Film film = test::render_desc(test::load_desc(file)).film;
+    const Vec3 mean = film.mean();
+    const float tolerance = std::string(gi) == "none" ? 0.02f : 1e-3f;  // cosine-sampled visibility is noisy
+    EXPECT_NEAR(mean.y, 0.5f * 0.8f, tolerance * 0.4f) << gi;
+  }
+}
+
 }  // namespace
 }  // namespace icr

@@ -17,12 +17,17 @@ Vec3 path_indirect_irradiance(const ShadingContext& ctx, const SurfacePoint& sta
     const Vec3 dir = Frame(sp.ns).to_world(cosine_hemisphere(rng.uniform(), rng.uniform()));
     if (dot(dir, sp.ng) <= 0) break;
     Hit hit;
-    if (!ctx.accel.intersect(ctx.accel.offset_origin(sp.p, sp.ng, dir), dir, 1e30f, hit, RayKind::path, counts)) break;
+    if (!ctx.accel.intersect(ctx.accel.offset_origin(sp.p, sp.ng, dir), dir, 1e30f, hit, RayKind::path, counts)) {
+      result += throughput * ctx.lights.sky();  // escaped: the sky, which no vertex sampled
+      break;
+    }
     const SurfacePoint h = make_surface(ctx.scene, hit, dir, Texture::Detail::coarse);
     if (max_component(h.albedo) <= 0) break;
     const LightSample ls{rng.uniform(), rng.uniform(), rng.uniform()};
     const Vec3 reflect = h.albedo * (1.0f / kPi);
-    result += throughput * reflect * ctx.lights.irradiance(h.p, h.ns, h.ng, ls, counts);
+    const bool last = bounce + 1 == bounces;
+    result += throughput * reflect *
+              ctx.lights.irradiance(h.p, h.ns, h.ng, ls, counts, last ? Lights::Sky::sampled : Lights::Sky::via_hemisphere);
     throughput = throughput * reflect * kPi;  // next direction cosine-sampled: L cos / pdf = pi L
     sp = h;
   }

@@ -1,7 +1,8 @@
 /*
  * path_tracer.h: the brute-force reference for --gi path. It estimates exactly the transport
  * the cache approximates: indirect diffuse irradiance with `bounces` bounces, next-event
- * estimation at every vertex, emission and sky counted only through direct lighting.
+ * estimation at every vertex, emission counted only through direct lighting, and the sky, as
+ * in the cache, through escaping rays wherever a further bounce follows (Lights::Sky).
  */
 #pragma once
 #include "accel/surface.h"

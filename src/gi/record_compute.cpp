@@ -54,13 +54,16 @@ void gather_hemisphere_rows(const ShadingContext& ctx, const SurfacePoint& sp, u
       const Vec3 dir = frame.to_world(cosine_hemisphere(u, v));
       if (dot(dir, sp.ng) <= 0) continue;  // below the geometric surface: treat as blocked, no light
       Hit hit;
-      if (!ctx.accel.intersect(ctx.accel.offset_origin(sp.p, sp.ng, dir), dir, 1e30f, hit, RayKind::hemisphere, counts))
+      if (!ctx.accel.intersect(ctx.accel.offset_origin(sp.p, sp.ng, dir), dir, 1e30f, hit, RayKind::hemisphere, counts)) {
+        out.radiance[s] = ctx.lights.sky();
         continue;
+      }
       out.distance[s] = hit.t;
       const SurfacePoint h = make_surface(ctx.scene, hit, dir, Texture::Detail::coarse);
       if (max_component(h.albedo) <= 0) continue;
       const LightSample ls{rng.uniform(), rng.uniform(), rng.uniform()};
-      Vec3 e = ctx.lights.irradiance(h.p, h.ns, h.ng, ls, counts);
+      Vec3 e = ctx.lights.irradiance(h.p, h.ns, h.ng, ls, counts,
+                                     deeper ? Lights::Sky::via_hemisphere : Lights::Sky::sampled);
       if (deeper) e += (*deeper)(h, level + 1);
       out.radiance[s] = h.albedo * e * (1.0f / kPi);
     }

@@ -4,8 +4,10 @@
  *
  * Each hemisphere ray that hits a surface brings back the radiance that surface reflects:
  * kd / pi * (direct irradiance + with more bounces, its own indirect irradiance from the
- * cache one level deeper). Emission and the sky seen by hemisphere rays are not counted:
- * the camera hit's direct lighting already holds them.
+ * cache one level deeper). Emission seen by hemisphere rays is not counted: the camera hit's
+ * direct lighting holds it. The sky is the other way round: a ray that escapes brings the sky's
+ * radiance, and the point's direct lighting leaves the sky out (see Lights::Sky), so smooth
+ * skylight is cached and interpolated instead of sampled per pixel.
  *
  * From the same samples: the harmonic-mean distance R and the rotational and translational
  * irradiance gradients (Ward & Heckbert 1992, cosine-weighted form).

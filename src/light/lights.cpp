@@ -48,11 +48,11 @@ Vec3 Lights::emitted(uint32_t tri, Vec3 toward_viewer) const {
   return m.ke;
 }
 
-Vec3 Lights::irradiance(Vec3 p, Vec3 n, Vec3 ng, const LightSample& s, RayCounts& counts) const {
+Vec3 Lights::irradiance(Vec3 p, Vec3 n, Vec3 ng, const LightSample& s, RayCounts& counts, Sky sky) const {
   Vec3 e(0);
   if (!emitters_.empty()) e += area_irradiance(p, n, ng, s, counts);
   if (sun_.enabled) e += sun_irradiance(p, n, ng, s, counts);
-  if (max_component(sky_) > 0) e += sky_irradiance(p, n, ng, s, counts);
+  if (sky == Sky::sampled && max_component(sky_) > 0) e += sky_irradiance(p, n, ng, s, counts);
   return e;
 }
 

@@ -25,9 +25,15 @@ class Lights {
  public:
   Lights(const Scene& scene, const Accel& accel);
 
+  // Whether next-event estimation includes the sky. The sky is smooth, low-frequency light:
+  // wherever a hemisphere estimate (cache record or path) is taken at a point, the sky comes
+  // in through that estimate's escaping rays instead, so the cache interpolates it noise-free;
+  // only where no such estimate follows is it sampled directly.
+  enum class Sky { sampled, via_hemisphere };
+
   // Direct irradiance at p on the side of unit normal n; `ng` is the geometric normal on the
   // same side (for ray offsets).
-  Vec3 irradiance(Vec3 p, Vec3 n, Vec3 ng, const LightSample& s, RayCounts& counts) const;
+  Vec3 irradiance(Vec3 p, Vec3 n, Vec3 ng, const LightSample& s, RayCounts& counts, Sky sky = Sky::sampled) const;
 
   bool empty() const { return emitters_.empty() && !sun_.enabled && sky_.x <= 0 && sky_.y <= 0 && sky_.z <= 0; }
   size_t emitter_triangles() const { return emitters_.size(); }
