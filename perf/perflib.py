@@ -9,10 +9,12 @@ import datetime
 import json
 import os
 import platform
+import resource
 import statistics
 import subprocess
 import sys
 import tempfile
+import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BUILD = os.environ.get("ICRENDER_BUILD", os.path.join(ROOT, "build"))
@@ -62,17 +64,27 @@ class RenderError(RuntimeError):
 
 def render(scene, args, out_dir, image="image.exr", fatal=True):
     """Runs one render; returns its --stats JSON. On failure: exits (fatal) or raises RenderError."""
+    require_binary()
     stats = os.path.join(out_dir, "stats.json")
     image = os.path.join(out_dir, image)
     cmd = [BIN, "render", os.path.join(ROOT, scene), "-o", image, "--stats", stats, "--quiet"] + list(args)
+    before, started = resource.getrusage(resource.RUSAGE_CHILDREN), time.monotonic()
     result = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
+    wall = time.monotonic() - started
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
     if result.returncode != 0:
         message = "perf: %s failed (exit %d): %s" % (" ".join(cmd), result.returncode, result.stderr.strip())
         if fatal:
             sys.exit(message)
         raise RenderError(message)
     with open(stats) as f:
-        return json.load(f)
+        s = json.load(f)
+    # What the process got from the machine: CPU seconds (user + system) over its wall time, so
+    # "_cores" is how many cores it actually ran on, on average (loading included).
+    s["_wall_s"] = wall
+    s["_cpu_s"] = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    s["_cores"] = s["_cpu_s"] / wall if wall > 0 else 0.0
+    return s
 
 
 def interleaved(scene, configs, runs, extra=(), fatal=True, progress=None):

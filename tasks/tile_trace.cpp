@@ -48,11 +48,13 @@ Vec3 shade_camera_sample(const FrameContext& frame, int px, int py, int sample, 
   Vec3 e(0);
   const int light_samples = s.light_samples;
   const int strata = spp * light_samples;
+  const bool indirect_follows = s.bounces > 0 && s.gi != GiMode::none;
+  const Lights::Sky sky = indirect_follows ? Lights::Sky::via_hemisphere : Lights::Sky::sampled;
   for (int l = 0; l < light_samples; ++l) {
     LightSample ls{};
     sample_2d(sample * light_samples + l, strata, pixel_key ^ 0x9e3779b9u, rng, ls.u, ls.v);
     ls.pick = rng.uniform();
-    e += ctx.lights.irradiance(sp.p, sp.ns, sp.ng, ls, stats.rays);
+    e += ctx.lights.irradiance(sp.p, sp.ns, sp.ng, ls, stats.rays, sky);
   }
   e *= 1.0f / float(light_samples);
   if (s.bounces > 0) {
