@@ -16,6 +16,13 @@ float clamp_record_radius(const FrameContext& frame, Record& r) {
   const float pixel = frame.shading.camera.pixel_footprint(r.position);
   const float influence = std::clamp(s.accuracy * radius, s.min_spacing_px * pixel, s.max_spacing_px * pixel);
   r.radius = influence / s.accuracy;
+  // Where the image-space minimum made the radius larger than the gradient allows, shrink the
+  // gradient instead, so extrapolating across the record's reach never more than doubles E
+  // (an unscaled gradient there turns into single bright pixels at corners).
+  if (grad_len > 0 && grad_len * r.radius > e) {
+    const float scale = e / (grad_len * r.radius);
+    for (int c = 0; c < 3; ++c) r.trans_grad[c] *= scale;
+  }
   return influence;
 }
 

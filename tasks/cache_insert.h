@@ -4,7 +4,8 @@
  *  - by the gradient: R <= E / |grad_t E| (luminance), so a record never extrapolates past
  *    the point where its own gradient says irradiance has doubled or vanished;
  *  - by the image: a * R between --min-spacing and --max-spacing pixels, projected at the
- *    record's depth through the camera.
+ *    record's depth through the camera; where that makes R exceed the gradient's limit, the
+ *    translational gradient is scaled down to match instead.
  */
 #pragma once
 #include "cache/record.h"

@@ -31,9 +31,29 @@ void expect_matches_reference(const Film& film, const std::filesystem::path& ref
   std::printf("RMSE %.5f against %s; mean %.5f vs %.5f\n", error, reference.filename().c_str(), mean.y, ref_mean.y);
 }
 
+// Single pixels far brighter than the reference away from the light (where antialiasing of a
+// radiance-17 emitter legitimately differs): the mark of an unbounded gradient extrapolation.
+int fireflies(const Film& film, const Film& ref) {
+  int count = 0;
+  for (int y = 1; y + 1 < ref.height; ++y)
+    for (int x = 1; x + 1 < ref.width; ++x) {
+      bool near_light = false;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) near_light = near_light || max_component(ref.at(x + dx, y + dy)) > 0.5f;
+      if (!near_light && max_component(film.at(x, y) - ref.at(x, y)) > 0.25f) ++count;
+    }
+  return count;
+}
+
 TEST(IrradianceCacheImage, CornellAtDefaultsMatchesPathReference) {
-  const auto out = test::render_desc(test::load_desc(kCornell), CacheVariant::wf, 2);
-  expect_matches_reference(out.film, test::source_dir() / "data" / "references" / "cornell-path.exr", 0.011);
+  const auto reference = test::source_dir() / "data" / "references" / "cornell-path.exr";
+  for (uint32_t seed : {0u, 1u}) {
+    SceneDesc desc = test::load_desc(kCornell);
+    desc.render.seed = seed;
+    const auto out = test::render_desc(desc, CacheVariant::wf, 2);
+    expect_matches_reference(out.film, reference, 0.011);
+    EXPECT_EQ(fireflies(out.film, read_image(reference)), 0) << "seed " << seed;
+  }
 }
 
 TEST(IrradianceCacheImage, McGuireCornellBoxMatchesPathReference) {

@@ -292,7 +292,7 @@ int main(int argc, char** argv) {
   render->add_option("--bounces", o.bounces, "indirect diffuse bounces (default 1)")->check(int_in(0, 16));
   render->add_option("--rays-per-record", o.rays_per_record, "hemisphere rays per record (default 512)")->check(int_in(16, 65536));
   render->add_option("--light-samples", o.light_samples, "area-light samples per camera sample")->check(int_in(1, 4096));
-  render->add_option("--accuracy", o.accuracy, "Ward's accuracy a (default 0.2)")->check(finite_in(1e-4, 2.0));
+  render->add_option("--accuracy", o.accuracy, "Ward's accuracy a (default 0.25)")->check(finite_in(1e-4, 2.0));
   render->add_option("--min-spacing", o.min_spacing, "smallest record radius, pixels")->check(finite_in(1e-3, 1e5));
   render->add_option("--max-spacing", o.max_spacing, "largest record radius, pixels")->check(finite_in(1e-3, 1e5));
   auto* ov = render->add_flag("--overture", o.overture, "prime the cache at low resolution first (default)");
