@@ -218,27 +218,12 @@ int run_render(const Options& o) {
     write_image(path, film);
     written.push_back(path);
     stats.write_s += seconds_since(t_write);
-    stats.render_s += frame.render_s;
-    stats.overture_s += frame.overture_s;
-    stats.totals += frame.totals;
+    add_frame(stats, frame);
     const ThreadStats& t = frame.totals;
     frames.push_back({{"frame", f + 1}, {"time_s", frame.render_s}, {"records_created", t.records_created},
                       {"lookups", t.lookups},
                       {"interpolated_share", t.lookups ? double(t.interpolated) / double(t.lookups) : 0.0}});
     if (f > 0) later_frames_seconds += frame.render_s;
-    stats.cache = frame.cache;
-    stats.has_cache = frame.has_cache;
-    stats.variant = frame.variant;
-    stats.threads = frame.threads;
-    stats.triangles = frame.triangles;
-    stats.materials = frame.materials;
-    stats.lights = frame.lights;
-    stats.emitter_triangles = frame.emitter_triangles;
-    stats.degenerate_skipped = frame.degenerate_skipped;
-    stats.width = frame.width;
-    stats.height = frame.height;
-    stats.spp = frame.spp;
-    stats.accel_s = frame.accel_s;
   }
   if (!o.cache_out.empty()) save_cache(o.cache_out, renderer.cache()->global(), fingerprint);
   if (!o.video.empty()) encode_video(o, written);

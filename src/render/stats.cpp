@@ -11,6 +11,17 @@
 
 namespace icr {
 
+void add_frame(RenderStats& run, const RenderStats& frame) {
+  RenderStats merged = frame;
+  merged.load_s = run.load_s;
+  merged.write_s = run.write_s;
+  merged.render_s = run.render_s + frame.render_s;
+  merged.overture_s = run.overture_s + frame.overture_s;
+  merged.totals = run.totals;
+  merged.totals += frame.totals;
+  run = merged;
+}
+
 nlohmann::json stats_to_json(const RenderStats& s) {
   using nlohmann::json;
   const auto& r = s.totals.rays.by_kind;

@@ -24,6 +24,10 @@ struct RenderStats {
   int width = 0, height = 0, spp = 0;
 };
 
+// Folds one frame into a run's statistics: times and counters add up; the scene, the cache's
+// state and the variant are the latest frame's.
+void add_frame(RenderStats& run, const RenderStats& frame);
+
 nlohmann::json stats_to_json(const RenderStats& stats);
 // Throws InputError (naming --stats) when the folder is missing or not writable or the path
 // is a folder: called before rendering, so a bad --stats costs no render.
