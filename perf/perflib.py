@@ -88,16 +88,26 @@ def render(scene, args, out_dir, image="image.exr", fatal=True):
 
 
 def interleaved(scene, configs, runs, extra=(), fatal=True, progress=None):
-    """configs: {name: [args]}. Returns {name: [stats of each run]}, alternating configs run by
-    run (A B C A B C ...). progress: an optional label; each render is then logged to stderr."""
+    """configs: {name: [args]}. Returns {name: [stats of each run]}: run r renders every config once,
+    back to back, starting at config r mod n (A B C, B C A, C A B, ...), so that no config always
+    runs first or last in a round and runs of one round can be compared as a side-by-side pair.
+    progress: an optional label; each render is then logged to stderr."""
     results = {name: [] for name in configs}
+    names = list(configs)
     with tempfile.TemporaryDirectory() as tmp:
         for run in range(runs):
-            for name, args in configs.items():
+            for k in range(len(names)):
+                name = names[(run + k) % len(names)]
                 if progress:
                     print("perf: %s run %d/%d %s" % (progress, run + 1, runs, name), file=sys.stderr, flush=True)
-                results[name].append(render(scene, list(args) + list(extra), tmp, fatal=fatal))
+                results[name].append(render(scene, list(configs[name]) + list(extra), tmp, fatal=fatal))
     return results
+
+
+def round_ratios(results, numerator, denominator, key="render_s"):
+    """Per-round ratios numerator/denominator of `key` from interleaved(): each pair ran within one
+    round, seconds apart, so a machine whose speed drifts (a shared host) cancels out of the ratio."""
+    return [a[key] / b[key] for a, b in zip(results[numerator], results[denominator])]
 
 
 def median(values):

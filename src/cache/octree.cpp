@@ -135,8 +135,13 @@ bool Octree::interpolate(Vec3 x, Vec3 n, uint32_t level, float accuracy, Vec3& i
     const RecordBlock& rb = records_.block_of(id);
     const size_t i = id % RecordBlock::kSize;
     if (rb.level[i] != level) return;
-    const Vec3 xi = rb.position[i], ni = rb.normal[i];
+    const Vec3 xi = rb.position[i];
     const float radius = rb.radius[i];
+    // Most candidates lie beyond a * R_i, where the distance term alone reaches the threshold:
+    // reject them before the square roots and the division (the weight there is 0 anyway).
+    const Vec3 d = x - xi;
+    if (dot(d, d) >= accuracy * accuracy * radius * radius) return;
+    const Vec3 ni = rb.normal[i];
     const float error = ward_error(x, n, xi, ni, radius);
     if (error >= accuracy || record_in_front(x, n, xi, ni, radius)) return;
     const float w = record_weight(error, accuracy);

@@ -4,6 +4,7 @@
 #include "render/renderer.h"
 
 #include <chrono>
+#include <ctime>
 
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/global_control.h>
@@ -17,6 +18,13 @@ namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+// CPU seconds of all this process's threads so far: over a wall interval, how many cores were busy.
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
 
 constexpr int kOvertureStride = 4;
@@ -51,7 +59,9 @@ Film Renderer::render_frame(RenderStats& stats) {
   tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, size_t(options_.threads));
   tbb::task_arena arena(options_.threads);
   Film film;
+  const double cpu_start = process_cpu_seconds();
   arena.execute([&] { film = render_frame_in_arena(stats); });
+  stats.render_cpu_s += process_cpu_seconds() - cpu_start;
   return film;
 }
 

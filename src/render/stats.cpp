@@ -16,6 +16,7 @@ void add_frame(RenderStats& run, const RenderStats& frame) {
   merged.load_s = run.load_s;
   merged.write_s = run.write_s;
   merged.render_s = run.render_s + frame.render_s;
+  merged.render_cpu_s = run.render_cpu_s + frame.render_cpu_s;
   merged.overture_s = run.overture_s + frame.overture_s;
   merged.totals = run.totals;
   merged.totals += frame.totals;
@@ -32,7 +33,7 @@ nlohmann::json stats_to_json(const RenderStats& s) {
   j["image"] = {{"width", s.width}, {"height", s.height}, {"spp", s.spp}};
   j["render_s"] = s.render_s;
   j["phases"] = {{"load_s", s.load_s}, {"accel_s", s.accel_s}, {"overture_s", s.overture_s},
-                 {"render_s", s.render_s}, {"write_s", s.write_s}};
+                 {"render_s", s.render_s}, {"render_cpu_s", s.render_cpu_s}, {"write_s", s.write_s}};
   j["rays"] = {{"primary", r[int(RayKind::primary)]}, {"shadow", r[int(RayKind::shadow)]},
                {"hemisphere", r[int(RayKind::hemisphere)]}, {"path", r[int(RayKind::path)]}, {"total", total_rays}};
   j["scene"] = {{"triangles", s.triangles}, {"materials", s.materials}, {"lights", s.lights},

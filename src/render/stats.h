@@ -15,6 +15,7 @@ namespace icr {
 
 struct RenderStats {
   double load_s = 0, accel_s = 0, overture_s = 0, render_s = 0, write_s = 0;
+  double render_cpu_s = 0;     // process CPU seconds during render_s: render_cpu_s / render_s = cores kept busy
   ThreadStats totals;          // summed over threads
   CacheStats cache;
   bool has_cache = false;
