@@ -95,11 +95,11 @@ uint32_t Octree::insert(const Record& r, float influence, OctreeCounters& counte
     center = c_center;
     half *= 0.5f;
   }
-  append(node, index);
+  append(node, index, r);
   return index;
 }
 
-void Octree::append(uint32_t node, uint32_t record_index) {
+void Octree::append(uint32_t node, uint32_t record_index, const Record& r) {
   NodeBlock& b = nodes_.block_of(node);
   const size_t i = node % NodeBlock::kSize;
   // relaxed: the slot only needs to be unique; readers tolerate reserved, unwritten slots.
@@ -109,39 +109,45 @@ void Octree::append(uint32_t node, uint32_t record_index) {
   chunk_of_slot(slot, k, offset);
   if (k >= NodeBlock::kChunks) throw CacheFull("irradiance cache: octree node record list is full");
   // acquire: see the zeroed contents of a chunk another thread installed.
-  std::atomic<uint32_t>* chunk = b.chunk[i][k].load(std::memory_order_acquire);
+  NodeEntry* chunk = b.chunk[i][k].load(std::memory_order_acquire);
   if (!chunk) {
     const uint32_t size = NodeBlock::kFirstChunk << k;
-    auto* fresh = new std::atomic<uint32_t>[size]();
-    std::atomic<uint32_t>* expected = nullptr;
+    auto* fresh = new NodeEntry[size]();
+    NodeEntry* expected = nullptr;
     // acq_rel: release publishes our zeroed chunk; acquire on failure sees the winner's.
     if (b.chunk[i][k].compare_exchange_strong(expected, fresh, std::memory_order_acq_rel, std::memory_order_acquire)) {
       chunk = fresh;
       // relaxed: a statistic read after the frame's threads have joined.
-      chunk_bytes_.fetch_add(size * sizeof(std::atomic<uint32_t>), std::memory_order_relaxed);
+      chunk_bytes_.fetch_add(size * sizeof(NodeEntry), std::memory_order_relaxed);
     } else {
       delete[] fresh;
       chunk = expected;
     }
   }
-  // release: publishes the record's plain-stored fields to any reader that acquires this slot.
-  chunk[offset].store(record_index + 1, std::memory_order_release);
+  NodeEntry& entry = chunk[offset];  // this thread's alone: its slot came from the fetch_add
+  entry.x = r.position.x;
+  entry.y = r.position.y;
+  entry.z = r.position.z;
+  entry.radius = r.radius;
+  // release: publishes the entry's and the record's plain-stored fields to any reader that
+  // acquires this id.
+  entry.id.store(record_index + 1, std::memory_order_release);
 }
 
 bool Octree::interpolate(Vec3 x, Vec3 n, uint32_t level, float accuracy, Vec3& irradiance) const {
   Vec3 sum(0);
   float weight_sum = 0;
-  auto consider = [&](uint32_t id) {
+  auto consider = [&](const NodeEntry& entry, uint32_t id) {
+    // Most candidates lie beyond a * R_i, where the distance term alone reaches the threshold:
+    // reject them from the entry, before touching the record, the square roots and the division
+    // (the weight there is 0 anyway).
+    const Vec3 d(x.x - entry.x, x.y - entry.y, x.z - entry.z);
+    if (dot(d, d) >= accuracy * accuracy * entry.radius * entry.radius) return;
     const RecordBlock& rb = records_.block_of(id);
     const size_t i = id % RecordBlock::kSize;
     if (rb.level[i] != level) return;
-    const Vec3 xi = rb.position[i];
+    const Vec3 xi = rb.position[i], ni = rb.normal[i];
     const float radius = rb.radius[i];
-    // Most candidates lie beyond a * R_i, where the distance term alone reaches the threshold:
-    // reject them before the square roots and the division (the weight there is 0 anyway).
-    const Vec3 d = x - xi;
-    if (dot(d, d) >= accuracy * accuracy * radius * radius) return;
-    const Vec3 ni = rb.normal[i];
     const float error = ward_error(x, n, xi, ni, radius);
     if (error >= accuracy || record_in_front(x, n, xi, ni, radius)) return;
     const float w = record_weight(error, accuracy);
@@ -154,7 +160,7 @@ bool Octree::interpolate(Vec3 x, Vec3 n, uint32_t level, float accuracy, Vec3& i
   stack[top++] = root_;
   while (top > 0) {
     const uint32_t node = stack[--top];
-    for_each_slot(node, consider);
+    for_each_entry(node, consider);
     const NodeBlock& b = nodes_.block_of(node);
     const size_t ni = node % NodeBlock::kSize;
     for (int c = 0; c < 8; ++c) {

@@ -3,15 +3,18 @@
  *
  * Records live in a structure-of-arrays pool cut into fixed-size blocks; octree nodes live in a
  * second block pool (centre, half size, eight atomic child indices, an append-only list of
- * record indices in geometrically growing chunks). Both pools grow by installing a block with
+ * entries in geometrically growing chunks). An entry is a record's index with a copy of its
+ * position and radius beside it, so a lookup rejects the many distant candidates of a node
+ * while reading only that node's contiguous list. Both pools grow by installing a block with
  * one CAS in a fixed directory, so growing never moves anything a reader holds.
  *
  * Wait-free protocol (no loop retries, a bounded number of atomic steps per level):
  *  - slot: fetch_add on a counter (XADD);
  *  - child attachment: CAS on the parent's child index; a loser descends into the winner's
  *    child and inserts there, so no computed record is ever lost;
- *  - publication: a record's fields are plain stores, then a release store of its index into
- *    its node's list; readers acquire-load the index and skip slots still holding 0.
+ *  - publication: a record's fields (and its entry's copy of position and radius) are plain
+ *    stores, then a release store of its index into the entry; readers acquire-load the index,
+ *    skip entries still holding 0, and only then read the rest.
  * The memory cap (max_bytes) bounds both directories; exceeding it throws CacheFull.
  *
  * A record with influence radius r (= a * R_i) goes into the deepest node containing its
@@ -99,15 +102,23 @@ struct RecordBlock {
   uint32_t checksum[kSize];
 };
 
+// One record in a node's list. `id` (record index + 1; 0 = reserved, not yet written) is
+// stored last, with release; the other fields are plain and belong to the appending thread
+// until then.
+struct NodeEntry {
+  float x = 0, y = 0, z = 0, radius = 0;
+  std::atomic<uint32_t> id{0};
+};
+
 struct NodeBlock {
   static constexpr size_t kSize = 1024;
-  static constexpr int kChunks = 24;          // chunk k holds kFirstChunk << k record indices
+  static constexpr int kChunks = 24;          // chunk k holds kFirstChunk << k entries
   static constexpr uint32_t kFirstChunk = 4;
   Vec3 center[kSize];
   float half[kSize];
   std::atomic<uint32_t> child[kSize][8];      // node index + 1; 0 = none
   std::atomic<uint32_t> count[kSize];         // record slots reserved in this node
-  std::atomic<std::atomic<uint32_t>*> chunk[kSize][kChunks];
+  std::atomic<NodeEntry*> chunk[kSize][kChunks];
   ~NodeBlock();
 };
 
@@ -142,9 +153,10 @@ class Octree {
 
  private:
   uint32_t new_node(Vec3 center, float half);
-  void append(uint32_t node, uint32_t record_index);
+  void append(uint32_t node, uint32_t record_index, const Record& record);
+  // f(entry, record index) for each published entry of the node.
   template <class F>
-  void for_each_slot(uint32_t node, F&& f) const;
+  void for_each_entry(uint32_t node, F&& f) const;
   Vec3 node_center(uint32_t n) const { return nodes_.block_of(n).center[n % NodeBlock::kSize]; }
   float node_half(uint32_t n) const { return nodes_.block_of(n).half[n % NodeBlock::kSize]; }
 
@@ -164,21 +176,21 @@ inline void chunk_of_slot(uint32_t slot, int& chunk, uint32_t& offset) {
 }
 
 template <class F>
-void Octree::for_each_slot(uint32_t node, F&& f) const {
+void Octree::for_each_entry(uint32_t node, F&& f) const {
   const NodeBlock& b = nodes_.block_of(node);
   const size_t i = node % NodeBlock::kSize;
-  // relaxed: slots beyond what is published read as 0 below and are skipped anyway.
+  // relaxed: entries beyond what is published read as 0 below and are skipped anyway.
   const uint32_t count = b.count[i].load(std::memory_order_relaxed);
   for (uint32_t base = 0, k = 0; base < count && k < uint32_t(NodeBlock::kChunks); ++k) {
     const uint32_t size = NodeBlock::kFirstChunk << k;
-    // acquire: pairs with the chunk's installing CAS, so its zeroed slots are visible.
-    const std::atomic<uint32_t>* chunk = b.chunk[i][k].load(std::memory_order_acquire);
+    // acquire: pairs with the chunk's installing CAS, so its zeroed entries are visible.
+    const NodeEntry* chunk = b.chunk[i][k].load(std::memory_order_acquire);
     if (chunk) {
       const uint32_t end = std::min(size, count - base);
       for (uint32_t s = 0; s < end; ++s) {
-        // acquire: pairs with append()'s release, so the record's fields are fully written.
-        const uint32_t id = chunk[s].load(std::memory_order_acquire);
-        if (id) f(id - 1);  // 0: reserved, not yet written
+        // acquire: pairs with append()'s release, so the entry and its record are fully written.
+        const uint32_t id = chunk[s].id.load(std::memory_order_acquire);
+        if (id) f(chunk[s], id - 1);  // 0: reserved, not yet written
       }
     }
     base += size;
@@ -192,7 +204,7 @@ void Octree::for_each_record(F&& f) const {
   stack[top++] = root_;
   while (top > 0) {
     const uint32_t node = stack[--top];
-    for_each_slot(node, f);
+    for_each_entry(node, [&f](const NodeEntry&, uint32_t id) { f(id); });
     const NodeBlock& b = nodes_.block_of(node);
     for (int c = 0; c < 8; ++c) {
       // acquire: pairs with the attaching CAS, so the child's centre and size are visible.
