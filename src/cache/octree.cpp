@@ -39,8 +39,7 @@ uint32_t Octree::new_node(Vec3 center, float half) {
   const uint32_t n = nodes_.allocate();
   NodeBlock& b = nodes_.block_of(n);
   // Plain stores: the node is private until a release CAS attaches it.
-  b.center[n % NodeBlock::kSize] = center;
-  b.half[n % NodeBlock::kSize] = half;
+  b.cube[n % NodeBlock::kSize] = {center.x, center.y, center.z, half};
   return n;
 }
 
@@ -75,8 +74,7 @@ uint32_t Octree::insert(const Record& r, float influence, OctreeCounters& counte
       if (spare != UINT32_MAX) {
         fresh = spare;
         NodeBlock& b = nodes_.block_of(fresh);
-        b.center[fresh % NodeBlock::kSize] = c_center;
-        b.half[fresh % NodeBlock::kSize] = half * 0.5f;
+        b.cube[fresh % NodeBlock::kSize] = {c_center.x, c_center.y, c_center.z, half * 0.5f};
         spare = UINT32_MAX;
       } else {
         fresh = new_node(c_center, half * 0.5f);
@@ -168,9 +166,9 @@ bool Octree::interpolate(Vec3 x, Vec3 n, uint32_t level, float accuracy, Vec3& i
       const uint32_t child = b.child[ni][c].load(std::memory_order_acquire);
       if (!child) continue;
       const uint32_t cn = child - 1;
-      const Vec3 cc = node_center(cn);
-      const float reach = 2.0f * node_half(cn);  // the child's cube grown by its half size
-      if (std::fabs(x.x - cc.x) <= reach && std::fabs(x.y - cc.y) <= reach && std::fabs(x.z - cc.z) <= reach)
+      const NodeBlock::Cube& cube = node_cube(cn);
+      const float reach = 2.0f * cube.half;  // the child's cube grown by its half size
+      if (std::fabs(x.x - cube.cx) <= reach && std::fabs(x.y - cube.cy) <= reach && std::fabs(x.z - cube.cz) <= reach)
         stack[top++] = cn;
     }
   }

@@ -114,8 +114,10 @@ struct NodeBlock {
   static constexpr size_t kSize = 1024;
   static constexpr int kChunks = 24;          // chunk k holds kFirstChunk << k entries
   static constexpr uint32_t kFirstChunk = 4;
-  Vec3 center[kSize];
-  float half[kSize];
+  struct Cube {
+    float cx, cy, cz, half;  // one 16-byte load for the traversal's containment test
+  };
+  Cube cube[kSize];
   std::atomic<uint32_t> child[kSize][8];      // node index + 1; 0 = none
   std::atomic<uint32_t> count[kSize];         // record slots reserved in this node
   std::atomic<NodeEntry*> chunk[kSize][kChunks];
@@ -157,8 +159,7 @@ class Octree {
   // f(entry, record index) for each published entry of the node.
   template <class F>
   void for_each_entry(uint32_t node, F&& f) const;
-  Vec3 node_center(uint32_t n) const { return nodes_.block_of(n).center[n % NodeBlock::kSize]; }
-  float node_half(uint32_t n) const { return nodes_.block_of(n).half[n % NodeBlock::kSize]; }
+  const NodeBlock::Cube& node_cube(uint32_t n) const { return nodes_.block_of(n).cube[n % NodeBlock::kSize]; }
 
   BlockPool<RecordBlock> records_;
   BlockPool<NodeBlock> nodes_;
