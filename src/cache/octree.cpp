@@ -139,13 +139,14 @@ bool Octree::interpolate(Vec3 x, Vec3 n, uint32_t level, float accuracy, Vec3& i
     // Most candidates lie beyond a * R_i, where the distance term alone reaches the threshold:
     // reject them from the entry, before touching the record, the square roots and the division
     // (the weight there is 0 anyway).
-    const Vec3 d(x.x - entry.x, x.y - entry.y, x.z - entry.z);
-    if (dot(d, d) >= accuracy * accuracy * entry.radius * entry.radius) return;
+    const Vec3 xi(entry.x, entry.y, entry.z);
+    const float radius = entry.radius;
+    const Vec3 d = x - xi;
+    if (dot(d, d) >= accuracy * accuracy * radius * radius) return;
     const RecordBlock& rb = records_.block_of(id);
     const size_t i = id % RecordBlock::kSize;
     if (rb.level[i] != level) return;
-    const Vec3 xi = rb.position[i], ni = rb.normal[i];
-    const float radius = rb.radius[i];
+    const Vec3 ni = rb.normal[i];
     const float error = ward_error(x, n, xi, ni, radius);
     if (error >= accuracy || record_in_front(x, n, xi, ni, radius)) return;
     const float w = record_weight(error, accuracy);
