@@ -82,13 +82,14 @@ if(ICRENDER_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
 
+# perf/ first: the tests check its lockstep benchmark when it is built.
+option(ICRENDER_BENCHMARKS "Build the perf/ tools and Google Benchmark microbenchmarks" ON)
+if(ICRENDER_BENCHMARKS)
+  add_subdirectory(perf)
+endif()
+
 option(ICRENDER_TESTS "Build the tests" ON)
 if(ICRENDER_TESTS)
   enable_testing()
   add_subdirectory(tests)
-endif()
-
-option(ICRENDER_BENCHMARKS "Build the perf/ tools and Google Benchmark microbenchmarks" ON)
-if(ICRENDER_BENCHMARKS)
-  add_subdirectory(perf)
 endif()

@@ -7,3 +7,7 @@ if(benchmark_FOUND)
   add_executable(bench_cache bench_cache.cpp)
   target_link_libraries(bench_cache PRIVATE icrender_core benchmark::benchmark)
 endif()
+
+# Animation benchmark: cache variants rendered frame by frame in one process (perf/animation).
+add_executable(icrender-lockstep lockstep.cpp)
+target_link_libraries(icrender-lockstep PRIVATE icrender_core CLI11::CLI11)

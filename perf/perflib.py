@@ -87,6 +87,32 @@ def render(scene, args, out_dir, image="image.exr", fatal=True):
     return s
 
 
+LOCKSTEP = os.path.join(BUILD, "perf", "icrender-lockstep")
+
+
+def lockstep(scene, variants, threads, args, out_dir):
+    """Runs an animation with every variant frame by frame in one process (perf/lockstep.cpp):
+    frame f of each variant within a second of the others. Returns {variant: stats} shaped like
+    icrender's --stats (frames, records, records_lost, cache.records_created, mean_fps_2_to_f),
+    with "_cores" the render's CPU seconds over its wall seconds. Raises RenderError on failure."""
+    if not (os.path.isfile(LOCKSTEP) and os.access(LOCKSTEP, os.X_OK)):
+        sys.exit("perf: no %s; build the perf tools (cmake --build build)" % LOCKSTEP)
+    out = os.path.join(out_dir, "lockstep.json")
+    cmd = [LOCKSTEP, os.path.join(ROOT, scene), "--json", out, "--threads", str(threads),
+           "--variants", ",".join(variants)] + list(args)
+    result = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
+    if result.returncode != 0:
+        raise RenderError("perf: %s failed (exit %d): %s" % (" ".join(cmd), result.returncode, result.stderr.strip()))
+    with open(out) as f:
+        j = json.load(f)
+    stats = {}
+    for v, s in j["variants"].items():
+        s["cache"] = {"records_created": s["records_created"]}
+        s["_cores"] = s["render_cpu_s"] / s["render_s"] if s["render_s"] > 0 else 0.0
+        stats[v] = s
+    return stats
+
+
 def interleaved(scene, configs, runs, extra=(), fatal=True, progress=None):
     """configs: {name: [args]}. Returns {name: [stats of each run]}: run r renders every config once,
     back to back, starting at config r mod n (A B C, B C A, C A B, ...), so that no config always

@@ -1,0 +1,89 @@
+/*
+ * test_perf_lockstep.cpp: the lockstep animation benchmark (perf/lockstep.cpp) renders what
+ * icrender renders. perf/animation's FPS comparisons rest on it, so a lockstep render that
+ * drifted from the CLI's (another camera path, a cache that does not live on, a variant mixed
+ * up with another) would make them meaningless.
+ *
+ * At one thread every variant is deterministic and computes the same records as icrender's WF
+ * (LW's own thread sees its local records; LCK's lock is uncontended), so per frame the records
+ * created and the lookups must equal the CLI's exactly. Bad options get one error line.
+ */
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "support.h"
+
+namespace icr::test {
+namespace {
+
+const std::string kScene = (source_dir() / "perf" / "scenes" / "cornell-orbit.json").string();
+const std::string kArgs = " --width 48 --height 32 --frames 3 --threads 1";
+
+CliResult run_lockstep(const std::string& args) {
+  const std::string command = std::string(ICRENDER_LOCKSTEP_BIN) + " " + args + " 2>&1";
+  CliResult result;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return result;
+  char buffer[4096];
+  size_t n;
+  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, n);
+  const int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+  return result;
+}
+
+nlohmann::json read_json(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+TEST(Lockstep, EveryVariantRendersTheCliFramesAtOneThread) {
+  TempDir dir;
+  const auto stats = dir.path() / "cli.json";
+  const CliResult cli = run_cli("render " + kScene + " -o " + (dir.path() / "f.exr").string() + kArgs +
+                                " --cache wf --quiet --stats " + stats.string());
+  ASSERT_EQ(cli.exit_code, 0) << cli.output;
+  const auto out = dir.path() / "lockstep.json";
+  const CliResult lock = run_lockstep(kScene + kArgs + " --variants lck,lw,wf --json " + out.string());
+  ASSERT_EQ(lock.exit_code, 0) << lock.output;
+
+  const nlohmann::json expected = read_json(stats)["frames"];
+  const nlohmann::json got = read_json(out);
+  ASSERT_EQ(expected.size(), 3u);
+  for (const char* v : {"lck", "lw", "wf"}) {
+    SCOPED_TRACE(v);
+    const nlohmann::json& variant = got["variants"][v];
+    ASSERT_EQ(variant["frames"].size(), expected.size());
+    uint64_t records = 0;
+    for (size_t f = 0; f < expected.size(); ++f) {
+      EXPECT_EQ(variant["frames"][f]["records_created"], expected[f]["records_created"]) << "frame " << f + 1;
+      EXPECT_EQ(variant["frames"][f]["lookups"], expected[f]["lookups"]) << "frame " << f + 1;
+      records += variant["frames"][f]["records_created"].get<uint64_t>();
+    }
+    EXPECT_GT(records, 0u);
+    EXPECT_EQ(variant["records_created"].get<uint64_t>(), records);
+    EXPECT_EQ(variant["records"].get<uint64_t>(), records);  // after the last merge, LW too
+    EXPECT_EQ(variant["records_lost"].get<uint64_t>(), 0u);
+  }
+}
+
+TEST(Lockstep, BadOptionsGetOneErrorLine) {
+  TempDir dir;
+  const std::string json = " --json " + (dir.path() / "out.json").string();
+  for (const std::string& args : {kScene + kArgs + " --variants wf,xx" + json, kScene + kArgs + " --variants wf,wf" + json,
+                                  kScene + " --threads 2 --variants tra" + json,
+                                  (dir.path() / "missing.json").string() + json}) {
+    SCOPED_TRACE(args);
+    const CliResult r = run_lockstep(args);
+    EXPECT_NE(r.exit_code, 0);
+    EXPECT_EQ(r.output.rfind("icrender-lockstep: error: ", 0), 0u) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(dir.path() / "out.json"));
+  }
+}
+
+}  // namespace
+}  // namespace icr::test
