@@ -11,13 +11,14 @@
  * of each other: a shared host whose speed drifts by tens of percent over minutes slows the
  * variants of one frame alike, and the sum over frames compares variants to about a percent,
  * where separate processes minutes apart compare them to several. The renders are exactly
- * icrender's (Renderer::render_frame, the same camera path); no image is written.
+ * icrender's (Renderer::render_frame, the same camera path); no image is written. A variant
+ * listed twice (--variants wf,wf) runs twice, the second as "wf-2": an A/A check of the protocol.
  *
  * OUT.json: {"variants": {"wf": {"frames": [{"frame", "time_s", "cpu_s", "records_created",
  * "lookups", "interpolated_share"}...], "records", "records_lost", "records_created",
  * "render_s", "render_cpu_s", "mean_fps_2_to_f"}, ...}, "threads", "frames", "order"}.
  */
-#include <charconv>
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <memory>
@@ -43,14 +44,16 @@ struct Options {
   bool orbit = false;
 };
 
-std::vector<CacheVariant> parse_variants(const std::string& list) {
+// A variant listed again runs again under "name-2", "name-3": an A/A run (wf,wf) shows how
+// closely the protocol compares two identical configurations.
+std::vector<CacheVariant> parse_variants(const std::string& list, std::vector<std::string>& labels) {
   std::vector<CacheVariant> out;
   std::stringstream in(list);
   for (std::string name; std::getline(in, name, ',');) {
     const CacheVariant v = parse_cache_variant(name);
-    for (CacheVariant seen : out)
-      if (seen == v) fail("--variants " + list + ": " + name + " is listed twice");
+    const auto repeats = std::count(out.begin(), out.end(), v);
     out.push_back(v);
+    labels.push_back(repeats ? name + "-" + std::to_string(repeats + 1) : name);
   }
   if (out.empty()) fail("--variants: no variant given");
   return out;
@@ -68,7 +71,8 @@ nlohmann::json frame_json(int f, const RenderStats& frame) {
 
 int run(const Options& o) {
   check_writable_file(o.json, "--json");
-  const std::vector<CacheVariant> variants = parse_variants(o.variants);
+  std::vector<std::string> labels;
+  const std::vector<CacheVariant> variants = parse_variants(o.variants, labels);
   for (CacheVariant v : variants)
     if (v == CacheVariant::tra && o.threads > 1) fail("--variants: tra is single-threaded; use --threads 1");
   SceneDesc desc = load_scene_desc(o.scene, AssetPaths(o.assets));
@@ -99,7 +103,7 @@ int run(const Options& o) {
       renderers[i]->render_frame(frame);
       add_frame(totals[i], frame);
       frames[i].push_back(frame_json(f, frame));
-      if (f == 0) order.push_back(variant_name(variants[i]));
+      if (f == 0) order.push_back(labels[i]);
     }
   }
 
@@ -108,7 +112,7 @@ int run(const Options& o) {
     double later = 0;
     for (size_t f = 1; f < frames[i].size(); ++f) later += frames[i][f]["time_s"].get<double>();
     const RenderStats& s = totals[i];
-    out["variants"][variant_name(variants[i])] = {
+    out["variants"][labels[i]] = {
         {"frames", frames[i]},
         {"records", s.cache.records},
         {"records_lost", s.cache.records_lost},

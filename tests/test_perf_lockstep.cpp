@@ -6,7 +6,8 @@
  *
  * At one thread every variant is deterministic and computes the same records as icrender's WF
  * (LW's own thread sees its local records; LCK's lock is uncontended), so per frame the records
- * created and the lookups must equal the CLI's exactly. Bad options get one error line.
+ * created and the lookups must equal the CLI's exactly; so must a variant's second copy (an A/A
+ * run, "wf-2"). Bad options get one error line.
  */
 #include <gtest/gtest.h>
 
@@ -47,13 +48,13 @@ TEST(Lockstep, EveryVariantRendersTheCliFramesAtOneThread) {
                                 " --cache wf --quiet --stats " + stats.string());
   ASSERT_EQ(cli.exit_code, 0) << cli.output;
   const auto out = dir.path() / "lockstep.json";
-  const CliResult lock = run_lockstep(kScene + kArgs + " --variants lck,lw,wf --json " + out.string());
+  const CliResult lock = run_lockstep(kScene + kArgs + " --variants lck,lw,wf,wf --json " + out.string());
   ASSERT_EQ(lock.exit_code, 0) << lock.output;
 
   const nlohmann::json expected = read_json(stats)["frames"];
   const nlohmann::json got = read_json(out);
   ASSERT_EQ(expected.size(), 3u);
-  for (const char* v : {"lck", "lw", "wf"}) {
+  for (const char* v : {"lck", "lw", "wf", "wf-2"}) {
     SCOPED_TRACE(v);
     const nlohmann::json& variant = got["variants"][v];
     ASSERT_EQ(variant["frames"].size(), expected.size());
@@ -73,7 +74,7 @@ TEST(Lockstep, EveryVariantRendersTheCliFramesAtOneThread) {
 TEST(Lockstep, BadOptionsGetOneErrorLine) {
   TempDir dir;
   const std::string json = " --json " + (dir.path() / "out.json").string();
-  for (const std::string& args : {kScene + kArgs + " --variants wf,xx" + json, kScene + kArgs + " --variants wf,wf" + json,
+  for (const std::string& args : {kScene + kArgs + " --variants wf,xx" + json, kScene + kArgs + " --variants wf,," + json,
                                   kScene + " --threads 2 --variants tra" + json,
                                   (dir.path() / "missing.json").string() + json}) {
     SCOPED_TRACE(args);
