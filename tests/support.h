@@ -19,9 +19,9 @@ struct CliResult {
   std::string output;  // stdout and stderr together
 };
 
-// Runs `icrender <args>` through the shell, capturing both streams.
-inline CliResult run_cli(const std::string& args) {
-  const std::string command = std::string(ICRENDER_BIN) + " " + args + " 2>&1";
+// Runs `binary <args>` through the shell, capturing both streams.
+inline CliResult run_program(const std::string& binary, const std::string& args) {
+  const std::string command = binary + " " + args + " 2>&1";
   CliResult result;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return result;
@@ -32,6 +32,9 @@ inline CliResult run_cli(const std::string& args) {
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
   return result;
 }
+
+// Runs `icrender <args>`.
+inline CliResult run_cli(const std::string& args) { return run_program(ICRENDER_BIN, args); }
 
 // A fresh folder under the system temp dir, removed when the object dies.
 class TempDir {

@@ -23,18 +23,7 @@ namespace {
 const std::string kScene = (source_dir() / "perf" / "scenes" / "cornell-orbit.json").string();
 const std::string kArgs = " --width 48 --height 32 --frames 3 --threads 1";
 
-CliResult run_lockstep(const std::string& args) {
-  const std::string command = std::string(ICRENDER_LOCKSTEP_BIN) + " " + args + " 2>&1";
-  CliResult result;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return result;
-  char buffer[4096];
-  size_t n;
-  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, n);
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-  return result;
-}
+CliResult run_lockstep(const std::string& args) { return run_program(ICRENDER_LOCKSTEP_BIN, args); }
 
 nlohmann::json read_json(const std::filesystem::path& path) {
   std::ifstream in(path);
