@@ -14,8 +14,8 @@
  * icrender's (Renderer::render_frame, the same camera path); no image is written. A variant
  * listed twice (--variants wf,wf) runs twice, the second as "wf-2": an A/A check of the protocol.
  *
- * OUT.json: {"variants": {"wf": {"frames": [{"frame", "time_s", "cpu_s", "records_created",
- * "lookups", "interpolated_share"}...], "records", "records_lost", "records_created",
+ * OUT.json: {"variants": {"wf": {"frames": [{"frame", "time_s", "records_created", "lookups",
+ * "interpolated_share"}...], "records", "records_lost", "records_created",
  * "render_s", "render_cpu_s", "mean_fps_2_to_f"}, ...}, "threads", "frames", "order"}.
  */
 #include <algorithm>
@@ -59,16 +59,6 @@ std::vector<CacheVariant> parse_variants(const std::string& list, std::vector<st
   return out;
 }
 
-nlohmann::json frame_json(int f, const RenderStats& frame) {
-  const ThreadStats& t = frame.totals;
-  return {{"frame", f + 1},
-          {"time_s", frame.render_s},
-          {"cpu_s", frame.render_cpu_s},
-          {"records_created", t.records_created},
-          {"lookups", t.lookups},
-          {"interpolated_share", t.lookups ? double(t.interpolated) / double(t.lookups) : 0.0}};
-}
-
 int run(const Options& o) {
   check_writable_file(o.json, "--json");
   std::vector<std::string> labels;
@@ -102,7 +92,7 @@ int run(const Options& o) {
       RenderStats frame;
       renderers[i]->render_frame(frame);
       add_frame(totals[i], frame);
-      frames[i].push_back(frame_json(f, frame));
+      frames[i].push_back(frame_to_json(f, frame));  // as icrender's --stats frames
       if (f == 0) order.push_back(labels[i]);
     }
   }

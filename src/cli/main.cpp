@@ -219,10 +219,7 @@ int run_render(const Options& o) {
     written.push_back(path);
     stats.write_s += seconds_since(t_write);
     add_frame(stats, frame);
-    const ThreadStats& t = frame.totals;
-    frames.push_back({{"frame", f + 1}, {"time_s", frame.render_s}, {"records_created", t.records_created},
-                      {"lookups", t.lookups},
-                      {"interpolated_share", t.lookups ? double(t.interpolated) / double(t.lookups) : 0.0}});
+    frames.push_back(frame_to_json(f, frame));
     if (f > 0) later_frames_seconds += frame.render_s;
   }
   if (!o.cache_out.empty()) save_cache(o.cache_out, renderer.cache()->global(), fingerprint);

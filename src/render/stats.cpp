@@ -23,6 +23,12 @@ void add_frame(RenderStats& run, const RenderStats& frame) {
   run = merged;
 }
 
+nlohmann::json frame_to_json(int frame, const RenderStats& s) {
+  const ThreadStats& t = s.totals;
+  return {{"frame", frame + 1}, {"time_s", s.render_s}, {"records_created", t.records_created}, {"lookups", t.lookups},
+          {"interpolated_share", t.lookups ? double(t.interpolated) / double(t.lookups) : 0.0}};
+}
+
 nlohmann::json stats_to_json(const RenderStats& s) {
   using nlohmann::json;
   const auto& r = s.totals.rays.by_kind;

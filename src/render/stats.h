@@ -30,6 +30,8 @@ struct RenderStats {
 void add_frame(RenderStats& run, const RenderStats& frame);
 
 nlohmann::json stats_to_json(const RenderStats& stats);
+// One entry of --stats "frames" for frame index `frame` (0-based; written 1-based).
+nlohmann::json frame_to_json(int frame, const RenderStats& stats);
 // Throws InputError (naming --stats) when the folder is missing or not writable or the path
 // is a folder: called before rendering, so a bad --stats costs no render.
 // Throws InputError naming `option` unless `path` can be written as a file.
