@@ -37,10 +37,13 @@ Octree::Octree(Vec3 lo, Vec3 hi, size_t max_bytes)
 
 uint32_t Octree::new_node(Vec3 center, float half) {
   const uint32_t n = nodes_.allocate();
-  NodeBlock& b = nodes_.block_of(n);
-  // Plain stores: the node is private until a release CAS attaches it.
-  b.cube[n % NodeBlock::kSize] = {center.x, center.y, center.z, half};
+  place_node(n, center, half);
   return n;
+}
+
+void Octree::place_node(uint32_t n, Vec3 center, float half) {
+  // Plain stores: the node is private until a release CAS attaches it.
+  nodes_.block_of(n).cube[n % NodeBlock::kSize] = {center.x, center.y, center.z, half};
 }
 
 uint32_t Octree::insert(const Record& r, float influence, OctreeCounters& counters) {
@@ -73,8 +76,7 @@ uint32_t Octree::insert(const Record& r, float influence, OctreeCounters& counte
       uint32_t fresh;
       if (spare != UINT32_MAX) {
         fresh = spare;
-        NodeBlock& b = nodes_.block_of(fresh);
-        b.cube[fresh % NodeBlock::kSize] = {c_center.x, c_center.y, c_center.z, half * 0.5f};
+        place_node(fresh, c_center, half * 0.5f);  // a node built for a lost CAS one level up
         spare = UINT32_MAX;
       } else {
         fresh = new_node(c_center, half * 0.5f);

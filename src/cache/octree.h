@@ -155,6 +155,7 @@ class Octree {
 
  private:
   uint32_t new_node(Vec3 center, float half);
+  void place_node(uint32_t n, Vec3 center, float half);  // sets a node's cube, before it is attached
   void append(uint32_t node, uint32_t record_index, const Record& record);
   // f(entry, record index) for each published entry of the node.
   template <class F>
