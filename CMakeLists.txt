@@ -37,46 +37,51 @@ find_package(PkgConfig REQUIRED)
 # Debian's OpenImageIO CMake package names /usr/include/opencv4; pkg-config does not.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
-add_library(icrender_core STATIC
-  src/core/sampling.cpp
-  src/scene/error.cpp
-  src/scene/assets.cpp
-  src/scene/camera.cpp
-  src/scene/texture.cpp
-  src/scene/mesh.cpp
-  src/scene/scene_desc.cpp
-  src/scene/scene.cpp
-  src/accel/accel.cpp
-  src/light/lights.cpp
-  src/gi/record_compute.cpp
-  src/gi/path_tracer.cpp
-  src/cache/octree.cpp
-  src/cache/cache.cpp
-  src/cache/tra.cpp
-  src/cache/lck.cpp
-  src/cache/lw.cpp
-  src/cache/wf.cpp
-  src/cache/cache_file.cpp
-  src/render/film.cpp
-  src/render/image_io.cpp
-  src/render/renderer.cpp
-  src/render/animation.cpp
-  src/render/stats.cpp
-  src/render/progress.cpp
-  tasks/tile_trace.cpp
-  tasks/irradiance_evaluate.cpp
-  tasks/cache_insert.cpp
-  tasks/task_graph.cpp
-)
-target_include_directories(icrender_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(icrender_core PUBLIC TBB::tbb embree tinyobjloader::tinyobjloader
-  nlohmann_json::nlohmann_json PkgConfig::OIIO)
-target_compile_definitions(icrender_core PUBLIC
-  ICRENDER_VERSION="${PROJECT_VERSION}"
-  ICRENDER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+# One static library per part, stacked one way (each depends only on parts listed before it):
+#   core < scene < accel < light < cache < gi < film < tasks < render < cli
+# A part's include root holds only a link to its own folder, and a part sees the roots of the
+# parts it depends on, so an #include that runs the wrong way finds no file and fails to build.
+function(icr_part name)
+  cmake_parse_arguments(P "" "DIR" "SOURCES;DEPENDS;LIBS" ${ARGN})
+  if(NOT P_DIR)
+    set(P_DIR src/${name})
+  endif()
+  set(root ${CMAKE_BINARY_DIR}/include/${name})
+  file(MAKE_DIRECTORY ${root})
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${P_DIR} ${root}/${name} SYMBOLIC)
+  add_library(icr_${name} STATIC ${P_SOURCES})
+  target_include_directories(icr_${name} PUBLIC ${root})
+  list(TRANSFORM P_DEPENDS PREPEND icr_)
+  target_link_libraries(icr_${name} PUBLIC ${P_DEPENDS} ${P_LIBS})
+endfunction()
 
+icr_part(core SOURCES src/core/sampling.cpp src/core/error.cpp src/core/atomic_file.cpp src/core/progress.cpp)
+icr_part(scene DEPENDS core LIBS tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json PkgConfig::OIIO
+  SOURCES src/scene/assets.cpp src/scene/camera.cpp src/scene/texture.cpp src/scene/mesh.cpp
+          src/scene/scene_desc.cpp src/scene/scene.cpp)
+target_compile_definitions(icr_scene PRIVATE ICRENDER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+icr_part(accel DEPENDS core scene LIBS embree SOURCES src/accel/accel.cpp)
+icr_part(light DEPENDS core scene accel SOURCES src/light/lights.cpp)
+icr_part(cache DEPENDS core LIBS TBB::tbb
+  SOURCES src/cache/octree.cpp src/cache/cache.cpp src/cache/tra.cpp src/cache/lck.cpp src/cache/lw.cpp
+          src/cache/wf.cpp src/cache/cache_file.cpp)
+icr_part(gi DEPENDS core scene accel light cache SOURCES src/gi/record_compute.cpp src/gi/path_tracer.cpp)
+icr_part(film DEPENDS core LIBS PkgConfig::OIIO SOURCES src/film/film.cpp src/film/image_io.cpp)
+icr_part(tasks DIR tasks DEPENDS core scene accel light cache gi film LIBS TBB::tbb
+  SOURCES tasks/tile_trace.cpp tasks/cached_indirect.cpp tasks/irradiance_evaluate.cpp tasks/cache_insert.cpp
+          tasks/task_graph.cpp)
+icr_part(render DEPENDS core scene accel light cache gi film tasks LIBS TBB::tbb nlohmann_json::nlohmann_json
+  SOURCES src/render/renderer.cpp src/render/animation.cpp src/render/stats.cpp)
+
+# Everything below the CLI, for the tests, perf/ tools and fuzzers.
+add_library(icrender_core INTERFACE)
+target_link_libraries(icrender_core INTERFACE icr_render)
+target_compile_definitions(icrender_core INTERFACE ICRENDER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+icr_part(cli DEPENDS render LIBS CLI11::CLI11 SOURCES src/cli/options.cpp src/cli/render_command.cpp src/cli/cli.cpp)
+target_compile_definitions(icr_cli PRIVATE ICRENDER_VERSION="${PROJECT_VERSION}")
 add_executable(icrender src/cli/main.cpp)
-target_link_libraries(icrender PRIVATE icrender_core CLI11::CLI11)
+target_link_libraries(icrender PRIVATE icr_cli)
 
 if(ICRENDER_FUZZ)
   add_subdirectory(tests/fuzz)

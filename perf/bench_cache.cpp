@@ -45,7 +45,7 @@ IrradianceCache& filled_cache(CacheVariant v) {
     cache = make_cache(v, config_for(v == CacheVariant::tra ? 1 : 64));
     for (uint32_t i = 0; i < 200000; ++i) {
       const Record r = synthetic_record(0, i);
-      cache->insert(r, 0.25f * r.radius);
+      cache->insert(r);
     }
     cache->end_frame();
   }
@@ -72,7 +72,7 @@ void BM_Insert(benchmark::State& state, CacheVariant v) {
   uint32_t i = 0;
   for (auto _ : state) {
     const Record r = synthetic_record(uint32_t(state.thread_index()) + 1, i++);
-    insert_cache->insert(r, 0.25f * r.radius);
+    insert_cache->insert(r);
   }
   state.SetItemsProcessed(state.iterations());
   if (state.thread_index() == 0) {

@@ -7,9 +7,9 @@
 #include <cstdlib>
 #include <string>
 
-#include "render/film.h"
-#include "render/image_io.h"
-#include "scene/error.h"
+#include "film/film.h"
+#include "film/image_io.h"
+#include "core/error.h"
 
 int main(int argc, char** argv) {
   if (argc < 3) {

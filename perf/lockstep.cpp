@@ -31,7 +31,8 @@
 #include "render/renderer.h"
 #include "render/stats.h"
 #include "scene/assets.h"
-#include "scene/error.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
 
 namespace {
 using namespace icr;
@@ -50,7 +51,7 @@ std::vector<CacheVariant> parse_variants(const std::string& list, std::vector<st
   std::vector<CacheVariant> out;
   std::stringstream in(list);
   for (std::string name; std::getline(in, name, ',');) {
-    const CacheVariant v = parse_cache_variant(name);
+    const CacheVariant v = with_context("--variants:", [&] { return parse_cache_variant(name); });
     const auto repeats = std::count(out.begin(), out.end(), v);
     out.push_back(v);
     labels.push_back(repeats ? name + "-" + std::to_string(repeats + 1) : name);
@@ -60,7 +61,7 @@ std::vector<CacheVariant> parse_variants(const std::string& list, std::vector<st
 }
 
 int run(const Options& o) {
-  check_writable_file(o.json, "--json");
+  with_context("--json", [&] { check_writable_file(o.json); });
   std::vector<std::string> labels;
   const std::vector<CacheVariant> variants = parse_variants(o.variants, labels);
   for (CacheVariant v : variants)
@@ -80,7 +81,7 @@ int run(const Options& o) {
     RenderOptions options;
     options.threads = o.threads;
     options.cache = v;
-    renderers.push_back(std::make_unique<Renderer>(scene, options));
+    renderers.push_back(std::make_unique<Renderer>(scene, desc, options));
   }
   const bool moving = o.orbit || !desc.camera_path.empty();
   nlohmann::json order = nlohmann::json::array();

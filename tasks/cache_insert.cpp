@@ -5,15 +5,15 @@
 
 namespace icr {
 
-float clamp_record_radius(const FrameContext& frame, Record& r) {
-  const RenderSettings& s = frame.shading.settings;
+float clamp_record_radius(const PassContext& pass, Record& r) {
+  const RenderSettings& s = pass.shading.settings;
   float radius = r.radius;
   const Vec3 grad(luminance({r.trans_grad[0].x, r.trans_grad[1].x, r.trans_grad[2].x}),
                   luminance({r.trans_grad[0].y, r.trans_grad[1].y, r.trans_grad[2].y}),
                   luminance({r.trans_grad[0].z, r.trans_grad[1].z, r.trans_grad[2].z}));
   const float grad_len = length(grad), e = luminance(r.irradiance);
   if (grad_len > 0 && e > 0) radius = std::min(radius, e / grad_len);
-  const float pixel = frame.shading.camera.pixel_footprint(r.position);
+  const float pixel = pass.shading.camera.pixel_footprint(r.position);
   const float influence = std::clamp(s.accuracy * radius, s.min_spacing_px * pixel, s.max_spacing_px * pixel);
   r.radius = influence / s.accuracy;
   // Where the image-space minimum made the radius larger than the gradient allows, shrink the
@@ -26,11 +26,11 @@ float clamp_record_radius(const FrameContext& frame, Record& r) {
   return influence;
 }
 
-void cache_insert(const FrameContext& frame, Record& record) {
-  const float influence = clamp_record_radius(frame, record);
-  if (!frame.shading.settings.gradients)
+void cache_insert(const PassContext& pass, Record& record) {
+  clamp_record_radius(pass, record);
+  if (!pass.shading.settings.gradients)
     for (int c = 0; c < 3; ++c) record.rot_grad[c] = record.trans_grad[c] = Vec3(0);
-  frame.cache->insert(record, influence);
+  pass.cache->insert(record);
 }
 
 }  // namespace icr

@@ -9,12 +9,12 @@
  */
 #pragma once
 #include "cache/record.h"
-#include "tasks/frame_context.h"
+#include "tasks/pass_context.h"
 
 namespace icr {
 
 // Clamps record.radius in place and returns the influence radius a * R (world units).
-float clamp_record_radius(const FrameContext& frame, Record& record);
-void cache_insert(const FrameContext& frame, Record& record);
+float clamp_record_radius(const PassContext& pass, Record& record);
+void cache_insert(const PassContext& pass, Record& record);
 
 }  // namespace icr

@@ -7,10 +7,12 @@
 #pragma once
 #include "accel/surface.h"
 #include "cache/record.h"
-#include "tasks/frame_context.h"
+#include "gi/record_compute.h"
+#include "tasks/pass_context.h"
 
 namespace icr {
 
-Record evaluate_irradiance(const FrameContext& frame, const SurfacePoint& sp, uint32_t level);
+// `deeper` gives the indirect light at hemisphere hits (null: one bounce, direct light only).
+Record evaluate_irradiance(const PassContext& pass, const SurfacePoint& sp, uint32_t level, const DeeperIndirect* deeper);
 
 }  // namespace icr

@@ -6,7 +6,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
-#include "render/progress.h"
+#include "core/progress.h"
 #include "tasks/tile_trace.h"
 
 namespace icr {
@@ -19,20 +19,20 @@ std::vector<Tile> make_tiles(int width, int height, int tile_size) {
   return tiles;
 }
 
-void run_pass(const FrameContext& frame) {
-  const auto tiles = make_tiles(frame.shading.camera.width(), frame.shading.camera.height(), frame.tile);
-  if (frame.progress) frame.progress->start(tiles.size());
+void run_pass(const PassContext& pass) {
+  const auto tiles = make_tiles(pass.shading.camera.width(), pass.shading.camera.height(), pass.tile);
+  if (pass.progress) pass.progress->start(tiles.size());
   // One task per tile (simple_partitioner, grain 1): tiles differ wildly in cost, since a
   // tile full of cache misses costs a hundred times one full of hits.
   tbb::parallel_for(tbb::blocked_range<size_t>(0, tiles.size(), 1),
                     [&](const tbb::blocked_range<size_t>& range) {
                       for (size_t i = range.begin(); i != range.end(); ++i) {
-                        trace_tile(frame, tiles[i]);
-                        if (frame.progress) frame.progress->advance();
+                        trace_tile(pass, tiles[i]);
+                        if (pass.progress) pass.progress->advance();
                       }
                     },
                     tbb::simple_partitioner());
-  if (frame.progress) frame.progress->finish();
+  if (pass.progress) pass.progress->finish();
 }
 
 }  // namespace icr

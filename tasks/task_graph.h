@@ -6,11 +6,11 @@
 #pragma once
 #include <vector>
 
-#include "tasks/frame_context.h"
+#include "tasks/pass_context.h"
 
 namespace icr {
 
 std::vector<Tile> make_tiles(int width, int height, int tile_size);
-void run_pass(const FrameContext& frame);
+void run_pass(const PassContext& pass);
 
 }  // namespace icr

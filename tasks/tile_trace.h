@@ -5,13 +5,10 @@
  */
 #pragma once
 #include "accel/surface.h"
-#include "tasks/frame_context.h"
+#include "tasks/pass_context.h"
 
 namespace icr {
 
-void trace_tile(const FrameContext& frame, const Tile& tile);
-
-// Indirect irradiance at a surface point from the cache, computing a record on a miss.
-Vec3 cached_indirect(const FrameContext& frame, const SurfacePoint& sp, uint32_t level, ThreadStats& stats);
+void trace_tile(const PassContext& pass, const Tile& tile);
 
 }  // namespace icr

@@ -26,7 +26,7 @@ inline RenderOutput render_desc(const SceneDesc& desc, CacheVariant variant = Ca
   options.threads = threads;
   options.cache = variant;
   RenderOutput out;
-  Renderer renderer(scene, options);
+  Renderer renderer(scene, desc, options);
   for (int f = 0; f < frames; ++f) {
     out.stats = RenderStats();
     out.film = renderer.render_frame(out.stats);

@@ -20,8 +20,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "render/film.h"
-#include "render/image_io.h"
+#include "film/film.h"
+#include "film/image_io.h"
 #include "support.h"
 
 namespace {

@@ -66,7 +66,7 @@ void hammer(IrradianceCache& cache, int threads, uint32_t per_thread, float accu
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > soak_seconds)
         break;
       const Record r = make_record(uint32_t(t), i);
-      cache.insert(r, accuracy * r.radius);
+      cache.insert(r);
       out.inserted.fetch_add(1, std::memory_order_relaxed);  // relaxed: a tally read after the join
       Vec3 e;
       if (cache.lookup(r.position, r.normal, 0, e) && close_to(e, r.irradiance))

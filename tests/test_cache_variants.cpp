@@ -107,7 +107,7 @@ bool seen_by_another_thread(CacheVariant variant, bool end_frame_between) {
   // may get its id, and with it its LW local cache.
   std::promise<void> inserted, looked_up;
   std::thread writer([&] {
-    cache->insert(r, config.accuracy * r.radius);
+    cache->insert(r);
     inserted.set_value();
     looked_up.get_future().wait();
   });

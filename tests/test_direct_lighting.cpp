@@ -45,7 +45,7 @@ TEST(DirectLighting, CornellMatchesLambertsPolygonFormula) {
   const SceneDesc desc = test::load_desc(test::source_dir() / "scenes" / "cornell.json");
   const Scene scene = load_scene(desc);
   const Accel accel(scene);
-  const Lights lights(scene, accel);
+  const Lights lights(scene, accel, desc.sun, desc.sky);
   struct Case {
     Vec3 p, n;
   };
@@ -68,7 +68,7 @@ TEST(DirectLighting, PointsFacingAwayOrShadowedGetNoLight) {
   const SceneDesc desc = test::load_desc(test::source_dir() / "scenes" / "cornell.json");
   const Scene scene = load_scene(desc);
   const Accel accel(scene);
-  const Lights lights(scene, accel);
+  const Lights lights(scene, accel, desc.sun, desc.sky);
   // Facing down, under the light: the light is behind the surface.
   EXPECT_EQ(max_component(estimated_irradiance(lights, {278, 400, 280}, {0, -1, 0})), 0.0f);
   // Above the light (between it and the ceiling): the light is one-sided and emits downwards.
@@ -87,9 +87,10 @@ TEST(DirectLighting, NoSelfShadowingNearALightInALargeScene) {
     "meshes": [{"file": "floor.obj", "default_kd": [0.5, 0.5, 0.5]}],
     "quad_lights": [{"corner": [-0.5, 1, -0.5], "edge_u": [1, 0, 0], "edge_v": [0, 0, 1], "radiance": [3, 3, 3]}]
   })");
-  const Scene scene = load_scene(test::load_desc(file));
+  const SceneDesc desc = test::load_desc(file);
+  const Scene scene = load_scene(desc);
   const Accel accel(scene);
-  const Lights lights(scene, accel);
+  const Lights lights(scene, accel, desc.sun, desc.sky);
   const Vec3 quad[4] = {{-0.5f, 1, -0.5f}, {-0.5f, 1, 0.5f}, {0.5f, 1, 0.5f}, {0.5f, 1, -0.5f}};
   for (Vec3 p : {Vec3(0, 0, 0), Vec3(0.3f, 0, -0.2f), Vec3(0.2f, 0.5f, 0)}) {
     const Vec3 expected = lambert_polygon_irradiance(p, {0, 1, 0}, quad, Vec3(3));

@@ -21,7 +21,7 @@ class Gradients : public ::testing::Test {
     desc_ = test::load_desc(test::source_dir() / "scenes" / "cornell.json");
     scene_ = std::make_unique<Scene>(load_scene(desc_));
     accel_ = std::make_unique<Accel>(*scene_);
-    lights_ = std::make_unique<Lights>(*scene_, *accel_);
+    lights_ = std::make_unique<Lights>(*scene_, *accel_, desc_.sun, desc_.sky);
     camera_ = std::make_unique<Camera>(desc_.camera);
   }
   Record record_at(Vec3 p, Vec3 n) const {

@@ -12,10 +12,10 @@
 #include <gtest/gtest.h>
 
 #include "gi/record_compute.h"
-#include "render/image_io.h"
+#include "film/image_io.h"
 #include "render_support.h"
 #include "support.h"
-#include "tasks/frame_context.h"
+#include "tasks/pass_context.h"
 
 namespace icr {
 namespace {
@@ -76,7 +76,7 @@ double interpolation_error(bool gradients, uint64_t& records) {
   const Scene scene = load_scene(desc);
   RenderOptions options;
   options.cache = CacheVariant::tra;
-  Renderer renderer(scene, options);
+  Renderer renderer(scene, desc, options);
   RenderStats stats;
   renderer.render_frame(stats);
   records = stats.cache.records;
@@ -141,7 +141,7 @@ TEST(IrradianceCacheCounts, SecondRenderOverAFullCacheCreatesNoRecord) {
   const Scene scene = load_scene(desc);
   RenderOptions options;
   options.cache = CacheVariant::tra;
-  Renderer renderer(scene, options);
+  Renderer renderer(scene, desc, options);
   RenderStats first, second;
   renderer.render_frame(first);
   renderer.render_frame(second);

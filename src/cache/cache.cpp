@@ -3,7 +3,7 @@
  */
 #include "cache/cache.h"
 
-#include "scene/error.h"
+#include "core/error.h"
 
 namespace icr {
 
@@ -12,7 +12,7 @@ CacheVariant parse_cache_variant(const std::string& name) {
   if (name == "lck") return CacheVariant::lck;
   if (name == "lw") return CacheVariant::lw;
   if (name == "wf") return CacheVariant::wf;
-  fail("--cache: unknown cache variant '" + name + "' (expected tra, lck, lw or wf)");
+  fail("unknown cache variant '" + name + "' (expected tra, lck, lw or wf)");
 }
 
 const char* variant_name(CacheVariant v) {

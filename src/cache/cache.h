@@ -13,17 +13,18 @@
 #include <vector>
 
 #include "cache/octree.h"
+#include "core/defaults.h"
 
 namespace icr {
 
 enum class CacheVariant { tra, lck, lw, wf };
-CacheVariant parse_cache_variant(const std::string& name);  // throws InputError
+CacheVariant parse_cache_variant(const std::string& name);  // throws InputError naming the name
 const char* variant_name(CacheVariant v);
 
 struct CacheConfig {
   Vec3 lo, hi;                  // the region records may occupy
-  float accuracy = 0.2f;        // Ward's a
-  size_t max_bytes = size_t(4) << 30;
+  float accuracy = kDefaultAccuracy;  // Ward's a
+  size_t max_bytes = kDefaultCacheBytes;
   int threads = 1;
 };
 
@@ -44,8 +45,8 @@ class IrradianceCache {
   virtual CacheVariant variant() const = 0;
   // Interpolated irradiance at (x, n) for bounce level `level`; false on a miss.
   virtual bool lookup(Vec3 x, Vec3 n, uint32_t level, Vec3& irradiance) = 0;
-  // Stores a record with influence radius `influence` (world units).
-  virtual void insert(const Record& record, float influence) = 0;
+  // Stores a record (its influence radius is the accuracy times record.radius).
+  virtual void insert(const Record& record) = 0;
   // Called between frames, with no lookup or insert in flight.
   virtual void end_frame() {}
   // Every record the cache holds (globally visible ones; call after end_frame()).

@@ -3,13 +3,13 @@
  */
 #include "cache/cache_file.h"
 
-#include <unistd.h>
-
 #include <cstring>
 #include <fstream>
 #include <vector>
 
-#include "scene/error.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/hash.h"
 
 namespace icr {
 namespace {
@@ -18,11 +18,6 @@ constexpr char kMagic[8] = {'I', 'C', 'R', 'C', 'A', 'C', 'H', 'E'};
 constexpr size_t kFloatsPerRecord = 3 + 3 + 3 + 1 + 9 + 9;
 constexpr size_t kRecordBytes = kFloatsPerRecord * 4 + 4;
 constexpr size_t kHeaderBytes = 8 + 4 + 8 + 8;
-
-uint64_t fnv1a(const uint8_t* data, size_t n, uint64_t h = 0xcbf29ce484222325ull) {
-  for (size_t i = 0; i < n; ++i) h = (h ^ data[i]) * 0x100000001b3ull;
-  return h;
-}
 
 template <class T>
 void put(std::vector<uint8_t>& out, T value) {
@@ -53,16 +48,6 @@ Vec3 get_vec(const uint8_t*& p) {
 
 }  // namespace
 
-uint64_t scene_fingerprint(const Scene& scene) {
-  uint64_t h = fnv1a(reinterpret_cast<const uint8_t*>(scene.positions.data()), scene.positions.size() * sizeof(Vec3));
-  h = fnv1a(reinterpret_cast<const uint8_t*>(scene.indices.data()), scene.indices.size() * sizeof(uint32_t), h);
-  for (const Material& m : scene.materials) {
-    h = fnv1a(reinterpret_cast<const uint8_t*>(&m.kd), sizeof(Vec3), h);
-    h = fnv1a(reinterpret_cast<const uint8_t*>(&m.ke), sizeof(Vec3), h);
-  }
-  return h;
-}
-
 void save_cache(const std::filesystem::path& path, const Octree& records, uint64_t fingerprint) {
   std::vector<uint8_t> out(kMagic, kMagic + 8);
   put(out, kCacheFileVersion);
@@ -84,20 +69,12 @@ void save_cache(const std::filesystem::path& path, const Octree& records, uint64
   std::memcpy(out.data() + count_at, &count, sizeof count);
   put(out, fnv1a(out.data(), out.size()));
 
-  const auto dir = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
-  const auto tmp = dir / ("." + path.filename().string() + ".tmp-" + std::to_string(getpid()));
-  {
-    std::ofstream file(tmp, std::ios::binary);
+  write_file_atomically(path, [&](const std::filesystem::path& temporary) {
+    std::ofstream file(temporary, std::ios::binary);
     file.write(reinterpret_cast<const char*>(out.data()), std::streamsize(out.size()));
-    if (!file) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      fail("--cache-out " + path.string() + ": cannot write");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) fail("--cache-out " + path.string() + ": cannot rename into place");
+    file.close();
+    if (!file) fail(path.string() + ": cannot write");
+  });
 }
 
 uint64_t read_cache_bytes(const std::vector<uint8_t>& data, uint64_t fingerprint, const std::string& where,
@@ -137,15 +114,15 @@ uint64_t read_cache_bytes(const std::vector<uint8_t>& data, uint64_t fingerprint
   return count;
 }
 
-uint64_t load_cache(const std::filesystem::path& path, IrradianceCache& cache, uint64_t fingerprint, float accuracy) {
-  const std::string where = "--cache-in " + path.string();
+uint64_t load_cache(const std::filesystem::path& path, IrradianceCache& cache, uint64_t fingerprint) {
+  const std::string where = path.string();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) fail(where + ": file not found");
   std::ifstream file(path, std::ios::binary);
   if (!file) fail(where + ": cannot open");
   const std::vector<uint8_t> data((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
   const uint64_t count = read_cache_bytes(data, fingerprint, where, [&](const Record& r) {
-    cache.insert(r, accuracy * r.radius);
+    cache.insert(r);
   });
   cache.end_frame();
   return count;

@@ -16,19 +16,15 @@
 #include <vector>
 
 #include "cache/cache.h"
-#include "scene/scene.h"
 
 namespace icr {
 
 constexpr uint32_t kCacheFileVersion = 1;
 
-// A hash of the scene's geometry and materials: records only make sense in their own scene.
-uint64_t scene_fingerprint(const Scene& scene);
-
 void save_cache(const std::filesystem::path& path, const Octree& records, uint64_t fingerprint);
-// Inserts every record of the file into `cache`; returns how many. `accuracy` turns each
-// record's radius back into its influence radius.
-uint64_t load_cache(const std::filesystem::path& path, IrradianceCache& cache, uint64_t fingerprint, float accuracy);
+// Inserts every record of the file into `cache`; returns how many. `fingerprint` is the
+// scene's (scene_fingerprint): a file made for another scene is refused.
+uint64_t load_cache(const std::filesystem::path& path, IrradianceCache& cache, uint64_t fingerprint);
 
 // The reader behind load_cache on bytes in memory (also the fuzzing entry point): validates
 // everything, then calls on_record for each record. `where` prefixes error messages.

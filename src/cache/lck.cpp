@@ -8,57 +8,40 @@
  * uncontended acquire costs no clock reads.
  */
 #include <chrono>
+#include <mutex>
 
-#include <tbb/enumerable_thread_specific.h>
 #include <oneapi/tbb/mutex.h>
+#include <tbb/enumerable_thread_specific.h>
 
-#include "cache/cache.h"
+#include "cache/octree_cache.h"
 
 namespace icr {
 namespace {
 
-class LckCache final : public IrradianceCache {
- public:
-  explicit LckCache(const CacheConfig& c) : tree_(c.lo, c.hi, c.max_bytes), accuracy_(c.accuracy) {}
-  CacheVariant variant() const override { return CacheVariant::lck; }
-  bool lookup(Vec3 x, Vec3 n, uint32_t level, Vec3& e) override {
-    acquire();
-    const bool found = tree_.interpolate(x, n, level, accuracy_, e);
-    mutex_.unlock();
-    return found;
-  }
-  void insert(const Record& r, float influence) override {
-    acquire();
-    tree_.insert(r, influence, counters_);
-    mutex_.unlock();
-  }
-  const Octree& global() const override { return tree_; }
-  CacheStats stats() const override {
-    CacheStats s;
-    s.records = s.records_inserted = tree_.records_reserved();
-    s.records_lost = lost_records(tree_);
-    s.cache_bytes = tree_.bytes();
-    for (double w : wait_seconds_) s.lock_wait_s += w;
-    return s;
-  }
-
- private:
-  void acquire() {
-    if (mutex_.try_lock()) return;
-    const auto start = std::chrono::steady_clock::now();
-    mutex_.lock();
-    wait_seconds_.local() += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  }
-
-  Octree tree_;
-  float accuracy_;
-  OctreeCounters counters_;  // guarded by mutex_
+struct LckAccess {
   tbb::mutex mutex_;
   tbb::enumerable_thread_specific<double> wait_seconds_{0.0};
+  OctreeCounters counters_;  // guarded by mutex_: only inserts, which hold it, touch it
+
+  std::unique_lock<tbb::mutex> guard() {
+    std::unique_lock<tbb::mutex> lock(mutex_, std::try_to_lock);
+    if (lock.owns_lock()) return lock;
+    const auto start = std::chrono::steady_clock::now();
+    lock.lock();
+    wait_seconds_.local() += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return lock;
+  }
+  OctreeCounters& counters() { return counters_; }
+  void add_stats(CacheStats& s) const {
+    for (double w : wait_seconds_) s.lock_wait_s += w;
+    s.cas_races = counters_.cas_races;
+  }
 };
 
 }  // namespace
 
-std::unique_ptr<IrradianceCache> make_lck_cache(const CacheConfig& c) { return std::make_unique<LckCache>(c); }
+std::unique_ptr<IrradianceCache> make_lck_cache(const CacheConfig& c) {
+  return std::make_unique<OctreeCache<LckAccess>>(CacheVariant::lck, c);
+}
 
 }  // namespace icr

@@ -17,37 +17,30 @@ namespace {
 class LwCache final : public IrradianceCache {
  public:
   explicit LwCache(const CacheConfig& c)
-      : config_(c), global_(std::make_unique<Octree>(c.lo, c.hi, c.max_bytes)),
-        locals_([this] { return Local(config_); }) {}
+      : config_(c), global_(make_octree()) {}
   CacheVariant variant() const override { return CacheVariant::lw; }
 
   bool lookup(Vec3 x, Vec3 n, uint32_t level, Vec3& e) override {
     // The global cache changes only in end_frame(), when no lookup runs, so reading it needs
     // no synchronisation; the local cache belongs to this thread alone.
-    if (global_->interpolate(x, n, level, config_.accuracy, e)) return true;
+    if (global_->interpolate(x, n, level, e)) return true;
     Local& local = locals_.local();
-    return local.tree && local.tree->interpolate(x, n, level, config_.accuracy, e);
+    return local.tree && local.tree->interpolate(x, n, level, e);
   }
-  void insert(const Record& r, float influence) override {
+  void insert(const Record& r) override {
     Local& local = locals_.local();
-    if (!local.tree) local.tree = std::make_unique<Octree>(config_.lo, config_.hi, config_.max_bytes);
-    local.tree->insert(r, influence, local.counters);
-    local.influence.push_back(influence);
+    if (!local.tree) local.tree = make_octree();
+    local.tree->insert(r, local.counters);
     ++local.records_total;
   }
   void end_frame() override {
     const auto start = std::chrono::steady_clock::now();
     peak_local_bytes_ = std::max(peak_local_bytes_, local_bytes());
-    OctreeCounters counters;
     for (Local& local : locals_) {
       if (!local.tree) continue;
-      // Records keep their insertion order: the index is the position in `influence`.
-      local.tree->for_each_record([&](uint32_t id) {
-        global_->insert(local.tree->record(id), local.influence[id], counters);
-      });
+      local.tree->for_each_record([&](uint32_t id) { global_->insert(local.tree->record(id), merge_counters_); });
       merged_ += local.tree->records_reserved();
       local.tree.reset();
-      local.influence.clear();
     }
     merge_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
@@ -60,16 +53,21 @@ class LwCache final : public IrradianceCache {
     // Global plus the most the local caches held at once: LW's memory grows with the threads.
     s.cache_bytes = global_->bytes() + std::max(peak_local_bytes_, local_bytes());
     s.merge_s = merge_seconds_;
+    s.cas_races = merge_counters_.cas_races;
     for (const Local& local : locals_) {
       s.records_inserted += local.tree ? local.tree->records_reserved() : 0;
       s.records += local.tree ? local.tree->records_reserved() : 0;
       s.records_lost += local.tree ? lost_records(*local.tree) : 0;
       s.records_per_thread.push_back(local.records_total);
+      s.cas_races += local.counters.cas_races;
     }
     return s;
   }
 
  private:
+  std::unique_ptr<Octree> make_octree() const {
+    return std::make_unique<Octree>(config_.lo, config_.hi, config_.max_bytes, config_.accuracy);
+  }
   size_t local_bytes() const {
     size_t n = 0;
     for (const Local& local : locals_) n += local.tree ? local.tree->bytes() : 0;
@@ -77,9 +75,7 @@ class LwCache final : public IrradianceCache {
   }
 
   struct Local {
-    explicit Local(const CacheConfig&) {}
     std::unique_ptr<Octree> tree;
-    std::vector<float> influence;
     uint64_t records_total = 0;
     OctreeCounters counters;
   };
@@ -87,6 +83,7 @@ class LwCache final : public IrradianceCache {
   CacheConfig config_;
   std::unique_ptr<Octree> global_;
   tbb::enumerable_thread_specific<Local> locals_;
+  OctreeCounters merge_counters_;  // end_frame() runs alone
   uint64_t merged_ = 0;
   double merge_seconds_ = 0;
   size_t peak_local_bytes_ = 0;

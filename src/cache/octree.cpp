@@ -6,8 +6,6 @@
 namespace icr {
 namespace {
 
-constexpr int kMaxDepth = 40;
-
 int octant_of(Vec3 p, Vec3 center) {
   return (p.x > center.x ? 1 : 0) | (p.y > center.y ? 2 : 0) | (p.z > center.z ? 4 : 0);
 }
@@ -26,10 +24,11 @@ NodeBlock::~NodeBlock() {
     for (auto& c : chunks) delete[] c.load(std::memory_order_relaxed);  // destroyed after all threads joined
 }
 
-Octree::Octree(Vec3 lo, Vec3 hi, size_t max_bytes)
+Octree::Octree(Vec3 lo, Vec3 hi, size_t max_bytes, float accuracy)
     // Records take most of the memory; nodes are few (typically one per several records).
     : records_(blocks_for(max_bytes - max_bytes / 4, sizeof(RecordBlock))),
-      nodes_(blocks_for(max_bytes / 4, sizeof(NodeBlock))) {
+      nodes_(blocks_for(max_bytes / 4, sizeof(NodeBlock))),
+      accuracy_(accuracy) {
   root_center_ = (lo + hi) * 0.5f;
   root_half_ = 0.5f * max_component(hi - lo) * 1.01f + 1e-6f;
   root_ = new_node(root_center_, root_half_);
@@ -46,7 +45,8 @@ void Octree::place_node(uint32_t n, Vec3 center, float half) {
   nodes_.block_of(n).cube[n % NodeBlock::kSize] = {center.x, center.y, center.z, half};
 }
 
-uint32_t Octree::insert(const Record& r, float influence, OctreeCounters& counters) {
+uint32_t Octree::insert(const Record& r, OctreeCounters& counters) {
+  const float influence = accuracy_ * r.radius;
   const uint32_t index = records_.allocate();
   RecordBlock& rb = records_.block_of(index);
   const size_t i = index % RecordBlock::kSize;
@@ -134,7 +134,8 @@ void Octree::append(uint32_t node, uint32_t record_index, const Record& r) {
   entry.id.store(record_index + 1, std::memory_order_release);
 }
 
-bool Octree::interpolate(Vec3 x, Vec3 n, uint32_t level, float accuracy, Vec3& irradiance) const {
+bool Octree::interpolate(Vec3 x, Vec3 n, uint32_t level, Vec3& irradiance) const {
+  const float accuracy = accuracy_;
   Vec3 sum(0);
   float weight_sum = 0;
   auto consider = [&](const NodeEntry& entry, uint32_t id) {
@@ -156,25 +157,13 @@ bool Octree::interpolate(Vec3 x, Vec3 n, uint32_t level, float accuracy, Vec3& i
     sum += extrapolate(x, n, xi, ni, rb.irradiance[i], rb.rot_grad[i], rb.trans_grad[i]) * w;
     weight_sum += w;
   };
-  uint32_t stack[8 * kMaxDepth + 8];
-  int top = 0;
-  stack[top++] = root_;
-  while (top > 0) {
-    const uint32_t node = stack[--top];
-    for_each_entry(node, consider);
-    const NodeBlock& b = nodes_.block_of(node);
-    const size_t ni = node % NodeBlock::kSize;
-    for (int c = 0; c < 8; ++c) {
-      // acquire: pairs with the attaching CAS, so the child's centre and size are visible.
-      const uint32_t child = b.child[ni][c].load(std::memory_order_acquire);
-      if (!child) continue;
-      const uint32_t cn = child - 1;
-      const NodeBlock::Cube& cube = node_cube(cn);
-      const float reach = 2.0f * cube.half;  // the child's cube grown by its half size
-      if (std::fabs(x.x - cube.cx) <= reach && std::fabs(x.y - cube.cy) <= reach && std::fabs(x.z - cube.cz) <= reach)
-        stack[top++] = cn;
-    }
-  }
+  walk([&](uint32_t node) { for_each_entry(node, consider); },
+       [&](uint32_t child) {
+         const NodeBlock::Cube& cube = node_cube(child);
+         const float reach = 2.0f * cube.half;  // the child's cube grown by its half size
+         return std::fabs(x.x - cube.cx) <= reach && std::fabs(x.y - cube.cy) <= reach &&
+                std::fabs(x.z - cube.cz) <= reach;
+       });
   if (!(weight_sum > 0)) return false;
   irradiance = vmax(sum / weight_sum, Vec3(0));
   return true;

@@ -17,7 +17,8 @@
  *    skip entries still holding 0, and only then read the rest.
  * The memory cap (max_bytes) bounds both directories; exceeding it throws CacheFull.
  *
- * A record with influence radius r (= a * R_i) goes into the deepest node containing its
+ * The octree owns Ward's accuracy a: it decides both where a record goes and which records
+ * a lookup accepts. A record with influence radius r (= a * R_i) goes into the deepest node containing its
  * position whose half size is at least r, so its sphere of influence lies inside the node's
  * cube grown by its half size; lookups visit only nodes whose grown cube contains the point.
  */
@@ -130,16 +131,19 @@ struct OctreeCounters {
 
 class Octree {
  public:
-  // bounds: the region records may occupy (the scene's bounds); max_bytes: the memory cap.
-  Octree(Vec3 lo, Vec3 hi, size_t max_bytes);
+  static constexpr int kMaxDepth = 40;
 
-  // Stores a record whose influence radius is `influence` (world units). Wait-free.
-  // Returns the record's index. Throws CacheFull at the memory cap.
-  uint32_t insert(const Record& record, float influence, OctreeCounters& counters);
+  // bounds: the region records may occupy (the scene's bounds); max_bytes: the memory cap;
+  // accuracy: Ward's a (> 0).
+  Octree(Vec3 lo, Vec3 hi, size_t max_bytes, float accuracy);
+
+  // Stores a record (influence radius a * record.radius). Wait-free. Returns the record's
+  // index. Throws CacheFull at the memory cap.
+  uint32_t insert(const Record& record, OctreeCounters& counters);
 
   // Gradient-corrected weighted average of the valid records at (x, n) of the given bounce
   // level. Returns false when no record is valid (a cache miss).
-  bool interpolate(Vec3 x, Vec3 n, uint32_t level, float accuracy, Vec3& irradiance) const;
+  bool interpolate(Vec3 x, Vec3 n, uint32_t level, Vec3& irradiance) const;
 
   // Calls f(index) for every published record (for merges, saving and checks).
   template <class F>
@@ -152,8 +156,13 @@ class Octree {
   size_t bytes() const;
   Vec3 lo() const { return root_center_ - Vec3(root_half_); }
   Vec3 hi() const { return root_center_ + Vec3(root_half_); }
+  float accuracy() const { return accuracy_; }
 
  private:
+  // Depth first over attached nodes: visit(node) for each, descending into a child only when
+  // enter(child) is true. The stack holds 7 siblings per level plus one: never full.
+  template <class Visit, class Enter>
+  void walk(Visit&& visit, Enter&& enter) const;
   uint32_t new_node(Vec3 center, float half);
   void place_node(uint32_t n, Vec3 center, float half);  // sets a node's cube, before it is attached
   void append(uint32_t node, uint32_t record_index, const Record& record);
@@ -167,6 +176,7 @@ class Octree {
   std::atomic<size_t> chunk_bytes_{0};
   Vec3 root_center_;
   float root_half_ = 1;
+  float accuracy_;
   uint32_t root_ = 0;
 };
 
@@ -199,21 +209,27 @@ void Octree::for_each_entry(uint32_t node, F&& f) const {
   }
 }
 
-template <class F>
-void Octree::for_each_record(F&& f) const {
-  uint32_t stack[8 * 64];
+template <class Visit, class Enter>
+void Octree::walk(Visit&& visit, Enter&& enter) const {
+  uint32_t stack[8 * (kMaxDepth + 1)];
   int top = 0;
   stack[top++] = root_;
   while (top > 0) {
     const uint32_t node = stack[--top];
-    for_each_entry(node, [&f](const NodeEntry&, uint32_t id) { f(id); });
+    visit(node);
     const NodeBlock& b = nodes_.block_of(node);
     for (int c = 0; c < 8; ++c) {
       // acquire: pairs with the attaching CAS, so the child's centre and size are visible.
       const uint32_t child = b.child[node % NodeBlock::kSize][c].load(std::memory_order_acquire);
-      if (child && top < int(sizeof stack / sizeof stack[0])) stack[top++] = child - 1;
+      if (child && enter(child - 1)) stack[top++] = child - 1;
     }
   }
+}
+
+template <class F>
+void Octree::for_each_record(F&& f) const {
+  walk([&](uint32_t node) { for_each_entry(node, [&f](const NodeEntry&, uint32_t id) { f(id); }); },
+       [](uint32_t) { return true; });
 }
 
 }  // namespace icr

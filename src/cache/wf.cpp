@@ -4,35 +4,25 @@
  */
 #include <tbb/enumerable_thread_specific.h>
 
-#include "cache/cache.h"
+#include "cache/octree_cache.h"
 
 namespace icr {
 namespace {
 
-class WfCache final : public IrradianceCache {
- public:
-  explicit WfCache(const CacheConfig& c) : tree_(c.lo, c.hi, c.max_bytes), accuracy_(c.accuracy) {}
-  CacheVariant variant() const override { return CacheVariant::wf; }
-  bool lookup(Vec3 x, Vec3 n, uint32_t level, Vec3& e) override { return tree_.interpolate(x, n, level, accuracy_, e); }
-  void insert(const Record& r, float influence) override { tree_.insert(r, influence, counters_.local()); }
-  const Octree& global() const override { return tree_; }
-  CacheStats stats() const override {
-    CacheStats s;
-    s.records = s.records_inserted = tree_.records_reserved();
-    s.records_lost = lost_records(tree_);
-    s.cache_bytes = tree_.bytes();
-    for (const auto& c : counters_) s.cas_races += c.cas_races;
-    return s;
-  }
-
- private:
-  Octree tree_;
-  float accuracy_;
+struct WfAccess {
+  struct Guard {};
   tbb::enumerable_thread_specific<OctreeCounters> counters_;
+  Guard guard() const { return {}; }
+  OctreeCounters& counters() { return counters_.local(); }
+  void add_stats(CacheStats& s) const {
+    for (const OctreeCounters& c : counters_) s.cas_races += c.cas_races;
+  }
 };
 
 }  // namespace
 
-std::unique_ptr<IrradianceCache> make_wf_cache(const CacheConfig& c) { return std::make_unique<WfCache>(c); }
+std::unique_ptr<IrradianceCache> make_wf_cache(const CacheConfig& c) {
+  return std::make_unique<OctreeCache<WfAccess>>(CacheVariant::wf, c);
+}
 
 }  // namespace icr

@@ -10,8 +10,8 @@
 
 namespace icr {
 
-Lights::Lights(const Scene& scene, const Accel& accel)
-    : scene_(scene), accel_(accel), sun_(scene.desc.sun), sky_(scene.desc.sky) {
+Lights::Lights(const Scene& scene, const Accel& accel, const SunDesc& sun, Vec3 sky)
+    : scene_(scene), accel_(accel), sun_(sun), sky_(sky) {
   double total = 0;
   for (uint32_t t = 0; t < scene.triangle_count(); ++t) {
     const Material& m = scene.materials[scene.tri_material[t]];

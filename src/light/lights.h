@@ -23,7 +23,8 @@ struct LightSample {
 
 class Lights {
  public:
-  Lights(const Scene& scene, const Accel& accel);
+  // The scene's emissive triangles, plus the scene file's sun and uniform sky radiance.
+  Lights(const Scene& scene, const Accel& accel, const SunDesc& sun, Vec3 sky);
 
   // Whether next-event estimation includes the sky. The sky is smooth, low-frequency light:
   // wherever a hemisphere estimate (cache record or path) is taken at a point, the sky comes

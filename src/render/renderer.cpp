@@ -10,7 +10,7 @@
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
-#include "render/progress.h"
+#include "core/progress.h"
 #include "tasks/task_graph.h"
 
 namespace icr {
@@ -31,18 +31,19 @@ constexpr int kOvertureStride = 4;
 
 }  // namespace
 
-Renderer::Renderer(const Scene& scene, const RenderOptions& options) : scene_(scene), options_(options) {
+Renderer::Renderer(const Scene& scene, const SceneDesc& desc, const RenderOptions& options)
+    : scene_(scene), settings_(desc.render), options_(options) {
   const auto start = std::chrono::steady_clock::now();
   accel_ = std::make_unique<Accel>(scene);
   accel_seconds_ = seconds_since(start);
-  lights_ = std::make_unique<Lights>(scene, *accel_);
-  camera_ = std::make_unique<Camera>(scene.desc.camera);
-  if (scene.desc.render.gi == GiMode::ic) {
+  lights_ = std::make_unique<Lights>(scene, *accel_, desc.sun, desc.sky);
+  camera_ = std::make_unique<Camera>(desc.camera);
+  if (settings_.gi == GiMode::ic) {
     CacheConfig config;
     const Vec3 pad = scene.bounds.extent() * 0.01f + Vec3(1e-4f);
     config.lo = scene.bounds.lo - pad;
     config.hi = scene.bounds.hi + pad;
-    config.accuracy = scene.desc.render.accuracy;
+    config.accuracy = settings_.accuracy;
     config.max_bytes = options.cache_max_bytes;
     config.threads = options.threads;
     cache_ = make_cache(options.cache, config);
@@ -66,17 +67,17 @@ Film Renderer::render_frame(RenderStats& stats) {
 }
 
 Film Renderer::render_frame_in_arena(RenderStats& stats) {
-  const RenderSettings& settings = scene_.desc.render;
+  const RenderSettings& settings = settings_;
   Film film(camera_->width(), camera_->height());
   tbb::enumerable_thread_specific<ThreadStats> thread_stats;
   Progress progress(options_.progress, "render");
-  FrameContext frame{ShadingContext{scene_, *accel_, *lights_, *camera_, settings}, cache_.get(), &film, 1,
-                     options_.tile, &thread_stats, &progress};
+  PassContext final_pass{ShadingContext{scene_, *accel_, *lights_, *camera_, settings}, cache_.get(), &film, 1,
+                          options_.tile, &thread_stats, &progress};
 
   double overture_seconds = 0;
   if (cache_ && settings.overture && settings.bounces > 0) {
     const auto start = std::chrono::steady_clock::now();
-    FrameContext overture = frame;
+    PassContext overture = final_pass;
     overture.film = nullptr;
     overture.stride = kOvertureStride;
     overture.progress = nullptr;
@@ -84,7 +85,7 @@ Film Renderer::render_frame_in_arena(RenderStats& stats) {
     overture_seconds = seconds_since(start);
   }
   const auto start = std::chrono::steady_clock::now();
-  run_pass(frame);
+  run_pass(final_pass);
   if (cache_) cache_->end_frame();
   stats.overture_s += overture_seconds;
   stats.render_s += seconds_since(start) + overture_seconds;
@@ -102,7 +103,7 @@ Film Renderer::render_frame_in_arena(RenderStats& stats) {
   stats.degenerate_skipped = scene_.report.degenerate_skipped;
   stats.width = camera_->width();
   stats.height = camera_->height();
-  stats.spp = settings.gi == GiMode::path ? settings.path_spp : settings.spp;
+  stats.spp = settings.samples_per_pixel();
   return film;
 }
 

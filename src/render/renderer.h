@@ -1,17 +1,18 @@
 /*
- * renderer.h: one still frame from a loaded scene: builds Embree, the lights and the cache,
- * runs the overture (optional) and the final pass inside a task_arena of the requested size,
- * and gathers statistics.
+ * renderer.h: frames of a loaded scene: builds Embree, the lights and the cache, runs the
+ * overture (optional) and the final pass of each frame inside a task_arena of the requested
+ * size, and gathers statistics.
  *
- * Options: threads (>= 1, may exceed the cores), the cache variant, the tile size, the cache
- * memory cap, progress display.
+ * Inputs: the Scene (geometry and materials), its SceneDesc (camera, sun and sky, render
+ * settings: read once, here) and the RenderOptions: threads (>= 1, may exceed the cores),
+ * the cache variant, the tile size, the cache memory cap, progress display.
  */
 #pragma once
 #include <memory>
 
 #include "cache/cache.h"
 #include "gi/context.h"
-#include "render/film.h"
+#include "film/film.h"
 #include "render/stats.h"
 #include "scene/scene.h"
 
@@ -20,14 +21,14 @@ namespace icr {
 struct RenderOptions {
   int threads = 1;
   CacheVariant cache = CacheVariant::wf;
-  int tile = 16;
-  size_t cache_max_bytes = size_t(4) << 30;
+  int tile = kDefaultTile;
+  size_t cache_max_bytes = kDefaultCacheBytes;
   bool progress = false;
 };
 
 class Renderer {
  public:
-  Renderer(const Scene& scene, const RenderOptions& options);
+  Renderer(const Scene& scene, const SceneDesc& desc, const RenderOptions& options);
   ~Renderer();
   // Renders one frame; the cache lives on between calls (animation, re-render over a full cache).
   Film render_frame(RenderStats& stats);
@@ -37,11 +38,13 @@ class Renderer {
   const Accel& accel() const { return *accel_; }
   const Lights& lights() const { return *lights_; }
   const Camera& camera() const { return *camera_; }
+  const RenderSettings& settings() const { return settings_; }
   double accel_build_seconds() const { return accel_seconds_; }
 
  private:
   Film render_frame_in_arena(RenderStats& stats);
   const Scene& scene_;
+  RenderSettings settings_;
   RenderOptions options_;
   std::unique_ptr<Accel> accel_;
   std::unique_ptr<Lights> lights_;

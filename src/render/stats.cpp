@@ -3,11 +3,10 @@
  */
 #include "render/stats.h"
 
-#include <unistd.h>
-
 #include <fstream>
 
-#include "scene/error.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
 
 namespace icr {
 
@@ -65,36 +64,13 @@ nlohmann::json stats_to_json(const RenderStats& s) {
   return j;
 }
 
-void check_writable_file(const std::filesystem::path& path, const std::string& option) {
-  namespace fs = std::filesystem;
-  const fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
-  std::error_code ec;
-  if (path.filename().empty()) fail(option + " " + path.string() + ": not a file name");
-  if (!fs::is_directory(dir, ec)) fail(option + " " + path.string() + ": folder " + dir.string() + " does not exist");
-  if (access(dir.c_str(), W_OK) != 0) fail(option + " " + path.string() + ": folder " + dir.string() + " is not writable");
-  if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))
-    fail(option + " " + path.string() + ": exists and is not a regular file");
-}
-
 void write_stats(const std::filesystem::path& path, const nlohmann::json& stats) {
-  check_writable_file(path, "--stats");
-  const auto dir = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
-  const auto tmp = dir / ("." + path.filename().string() + ".tmp-" + std::to_string(getpid()));
-  std::error_code ec;
-  {
-    std::ofstream out(tmp);
-    if (out) out << stats.dump(2) << "\n";
+  write_file_atomically(path, [&](const std::filesystem::path& temporary) {
+    std::ofstream out(temporary);
+    out << stats.dump(2) << "\n";
     out.close();
-    if (!out) {
-      std::filesystem::remove(tmp, ec);
-      fail("--stats " + path.string() + ": cannot write");
-    }
-  }
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    fail("--stats " + path.string() + ": cannot rename into place");
-  }
+    if (!out) fail(path.string() + ": cannot write");
+  });
 }
 
 }  // namespace icr

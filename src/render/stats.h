@@ -32,10 +32,7 @@ void add_frame(RenderStats& run, const RenderStats& frame);
 nlohmann::json stats_to_json(const RenderStats& stats);
 // One entry of --stats "frames" for frame index `frame` (0-based; written 1-based).
 nlohmann::json frame_to_json(int frame, const RenderStats& stats);
-// Throws InputError (naming --stats) when the folder is missing or not writable or the path
-// is a folder: called before rendering, so a bad --stats costs no render.
-// Throws InputError naming `option` unless `path` can be written as a file.
-void check_writable_file(const std::filesystem::path& path, const std::string& option);
-void write_stats(const std::filesystem::path& path, const nlohmann::json& stats);  // temp file + rename
+// Writes the statistics as indented JSON, atomically (core/atomic_file.h).
+void write_stats(const std::filesystem::path& path, const nlohmann::json& stats);
 
 }  // namespace icr

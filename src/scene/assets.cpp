@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <sstream>
 
-#include "scene/error.h"
+#include "core/error.h"
 
 namespace icr {
 namespace fs = std::filesystem;

@@ -16,7 +16,7 @@
 
 #include <tiny_obj_loader.h>
 
-#include "scene/error.h"
+#include "core/error.h"
 #include "scene/scene.h"
 
 namespace icr {

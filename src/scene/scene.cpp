@@ -3,7 +3,8 @@
  */
 #include "scene/scene.h"
 
-#include "scene/error.h"
+#include "core/error.h"
+#include "core/hash.h"
 
 namespace icr {
 namespace {
@@ -62,11 +63,20 @@ Vec3 Scene::shading_normal(size_t tri, float b1, float b2) const {
 
 Scene load_scene(const SceneDesc& desc) {
   Scene scene;
-  scene.desc = desc;
   for (const auto& mesh : desc.meshes) append_obj(scene, mesh);
   for (size_t i = 0; i < desc.quad_lights.size(); ++i) append_quad_light(scene, desc.quad_lights[i], i);
   if (scene.triangle_count() == 0) fail(desc.file.string() + ": the scene has no triangles (every mesh is empty)");
   return scene;
+}
+
+uint64_t scene_fingerprint(const Scene& scene) {
+  uint64_t h = fnv1a(scene.positions.data(), scene.positions.size() * sizeof(Vec3));
+  h = fnv1a(scene.indices.data(), scene.indices.size() * sizeof(uint32_t), h);
+  for (const Material& m : scene.materials) {
+    h = fnv1a(&m.kd, sizeof(Vec3), h);
+    h = fnv1a(&m.ke, sizeof(Vec3), h);
+  }
+  return h;
 }
 
 }  // namespace icr

@@ -27,8 +27,9 @@ struct LoadReport {
   std::vector<std::string> warnings;
 };
 
+// Geometry and materials only: the camera, lights' settings and render settings stay in the
+// SceneDesc, which the renderer is given beside the Scene.
 struct Scene {
-  SceneDesc desc;
   // Geometry, structure of arrays: vertex positions, then 3 indices per triangle.
   std::vector<Vec3> positions;
   std::vector<uint32_t> indices;
@@ -52,6 +53,10 @@ struct Scene {
 // Loads every mesh of the description and adds its quad lights as emissive geometry.
 // Throws InputError for unreadable or malformed input.
 Scene load_scene(const SceneDesc& desc);
+
+// A hash of the scene's geometry and materials: cache files record it, since records only
+// make sense in the scene they were computed for.
+uint64_t scene_fingerprint(const Scene& scene);
 
 // Appends one OBJ (with its MTL and textures) to `scene` (mesh.cpp).
 void append_obj(Scene& scene, const MeshDesc& mesh);

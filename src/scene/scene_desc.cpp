@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "scene/assets.h"
-#include "scene/error.h"
+#include "core/error.h"
 
 namespace icr {
 namespace {

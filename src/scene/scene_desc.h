@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/defaults.h"
 #include "core/math.h"
 #include "scene/camera.h"
 
@@ -51,13 +52,17 @@ struct RenderSettings {
   GiMode gi = GiMode::ic;
   int bounces = 1;
   int rays_per_record = 512;
-  float accuracy = 0.25f;         // Ward's a
+  float accuracy = kDefaultAccuracy;  // Ward's a
   float min_spacing_px = 1.5f;    // influence radius clamp, in image pixels
   float max_spacing_px = 20.0f;
   bool overture = true;
   bool gradients = true;          // false: interpolate without gradients (for comparisons)
   int path_spp = 64;              // samples per pixel for --gi path
   uint32_t seed = 0;              // varies every random stream (independent renders of one scene)
+
+  // Camera samples per pixel of the mode in use: the path tracer has its own count.
+  int samples_per_pixel() const { return gi == GiMode::path ? path_spp : spp; }
+  int& samples_per_pixel() { return gi == GiMode::path ? path_spp : spp; }
 };
 
 // One key of a camera path: where the camera is and what it looks at.

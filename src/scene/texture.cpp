@@ -5,17 +5,10 @@
 
 #include <OpenImageIO/imageio.h>
 
-#include "scene/error.h"
+#include "core/color.h"
+#include "core/error.h"
 
 namespace icr {
-
-float srgb_to_linear(float c) {
-  return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
-}
-
-float linear_to_srgb(float c) {
-  return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
-}
 
 namespace {
 constexpr int kMaxTextureSide = 16384;

@@ -36,7 +36,5 @@ class Texture {
   Level full_, coarse_;
 };
 
-float srgb_to_linear(float c);
-float linear_to_srgb(float c);
 
 }  // namespace icr

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "cache/cache_file.h"
-#include "scene/error.h"
+#include "core/error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::vector<uint8_t> bytes(data, data + size);

@@ -11,7 +11,7 @@
 #include <fstream>
 #include <string>
 
-#include "scene/error.h"
+#include "core/error.h"
 #include "scene/scene.h"
 
 namespace {

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "scene/assets.h"
-#include "scene/error.h"
+#include "core/error.h"
 #include "scene/scene_desc.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

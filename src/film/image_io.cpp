@@ -1,14 +1,13 @@
 /*
  * image_io.cpp: see image_io.h.
  */
-#include "render/image_io.h"
-
-#include <unistd.h>
+#include "film/image_io.h"
 
 #include <OpenImageIO/imageio.h>
 
-#include "scene/error.h"
-#include "scene/texture.h"
+#include "core/atomic_file.h"
+#include "core/color.h"
+#include "core/error.h"
 
 namespace icr {
 namespace fs = std::filesystem;
@@ -25,45 +24,29 @@ std::string lower_extension(const fs::path& path) {
 void check_output_path(const fs::path& path) {
   const std::string ext = lower_extension(path);
   if (ext != ".exr" && ext != ".hdr" && ext != ".png")
-    fail("-o " + path.string() + ": unsupported image format '" + ext + "' (expected .exr, .hdr or .png)");
-  const fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec)) fail("-o " + path.string() + ": folder " + dir.string() + " does not exist");
-  if (access(dir.c_str(), W_OK) != 0) fail("-o " + path.string() + ": folder " + dir.string() + " is not writable");
-  if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))
-    fail("-o " + path.string() + ": exists and is not a regular file");
+    fail(path.string() + ": unsupported image format '" + ext + "' (expected .exr, .hdr or .png)");
+  check_writable_file(path);
 }
 
 void write_image(const fs::path& path, const Film& film) {
   check_output_path(path);
   const std::string ext = lower_extension(path);
-  const fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
-  const fs::path tmp = dir / ("." + path.stem().string() + ".tmp-" + std::to_string(getpid()) + ext);
-  QuietStderr quiet;  // libpng would print its own copy of any error
-  auto out = OIIO::ImageOutput::create(tmp.string());
-  if (!out) fail("-o " + path.string() + ": no image writer for '" + ext + "': " + OIIO::geterror());
   const bool png = ext == ".png";
-  OIIO::ImageSpec spec(film.width, film.height, 3, png ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
-  if (ext == ".exr") spec.attribute("compression", "zip");
   std::vector<float> data(film.pixels.size() * 3);
   for (size_t i = 0; i < film.pixels.size(); ++i)
     for (int c = 0; c < 3; ++c) {
       const float v = film.pixels[i][c];
       data[3 * i + size_t(c)] = png ? linear_to_srgb(std::clamp(v, 0.0f, 1.0f)) : v;
     }
-  const bool ok = out->open(tmp.string(), spec) && out->write_image(OIIO::TypeDesc::FLOAT, data.data()) && out->close();
-  if (!ok) {
-    const std::string why = out->geterror();
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    fail("-o " + path.string() + ": cannot write image: " + why);
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    fail("-o " + path.string() + ": cannot rename the finished image into place");
-  }
+  write_file_atomically(path, [&](const fs::path& temporary) {
+    QuietStderr quiet;  // libpng would print its own copy of any error
+    auto out = OIIO::ImageOutput::create(temporary.string());
+    if (!out) fail(path.string() + ": no image writer for '" + ext + "': " + OIIO::geterror());
+    OIIO::ImageSpec spec(film.width, film.height, 3, png ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
+    if (ext == ".exr") spec.attribute("compression", "zip");
+    if (!(out->open(temporary.string(), spec) && out->write_image(OIIO::TypeDesc::FLOAT, data.data()) && out->close()))
+      fail(path.string() + ": cannot write image: " + out->geterror());
+  });
 }
 
 Film read_image(const fs::path& path) {

@@ -15,6 +15,18 @@ struct InputError : std::runtime_error {
 // Throws InputError(one_line(message)).
 [[noreturn]] void fail(const std::string& message);
 
+// Runs f(); an InputError from it is thrown again with `context` and a space in front. Lower
+// parts name the file ("out.json: folder x does not exist"); the caller that knows which
+// option named it adds the option ("--stats out.json: ...").
+template <class F>
+decltype(auto) with_context(const std::string& context, F&& f) {
+  try {
+    return f();
+  } catch (const InputError& e) {
+    fail(context + " " + e.what());
+  }
+}
+
 // `text` as one line: each run of line breaks, tabs and other control characters becomes one
 // space and trailing spaces go (messages from libraries often span several lines).
 std::string one_line(const std::string& text);

@@ -1,7 +1,7 @@
 /*
  * film.cpp: see film.h.
  */
-#include "render/film.h"
+#include "film/film.h"
 
 #include <stdexcept>
 

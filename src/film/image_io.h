@@ -7,7 +7,7 @@
 #pragma once
 #include <filesystem>
 
-#include "render/film.h"
+#include "film/film.h"
 
 namespace icr {
 

@@ -1,7 +1,7 @@
 /*
  * error.cpp: see error.h.
  */
-#include "scene/error.h"
+#include "core/error.h"
 
 #include <fcntl.h>
 #include <unistd.h>

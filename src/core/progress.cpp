@@ -1,7 +1,7 @@
 /*
  * progress.cpp: see progress.h.
  */
-#include "render/progress.h"
+#include "core/progress.h"
 
 #include <cstdio>
 

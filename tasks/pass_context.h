@@ -1,29 +1,28 @@
 /*
- * frame_context.h: what every task of one rendering pass shares: the read-only shading
- * context, the irradiance cache, the film (null during the overture), the per-thread
- * statistics and the pass's geometry (tile size, pixel stride).
+ * pass_context.h: what every task of one rendering pass (the overture or the final pass)
+ * shares: the read-only shading context, the irradiance cache, the film (null during the
+ * overture), the per-thread statistics, the progress display and the pass's geometry (tile
+ * size, pixel stride).
  */
 #pragma once
-#include <atomic>
-
 #include <tbb/enumerable_thread_specific.h>
 
 #include "cache/cache.h"
+#include "core/defaults.h"
+#include "core/progress.h"
+#include "film/film.h"
 #include "gi/context.h"
-#include "render/film.h"
 
 namespace icr {
 
-class Progress;
-
-struct FrameContext {
+struct PassContext {
   ShadingContext shading;
   IrradianceCache* cache = nullptr;        // null unless --gi ic
   Film* film = nullptr;                    // null in the overture: cache work only
   int stride = 1;                          // the overture samples every stride-th pixel
-  int tile = 16;
+  int tile = kDefaultTile;
   tbb::enumerable_thread_specific<ThreadStats>* stats = nullptr;
-  Progress* progress = nullptr;
+  Progress* progress = nullptr;            // null: no progress display
 };
 
 struct Tile {

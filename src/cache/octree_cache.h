@@ -1,0 +1,51 @@
+/*
+ * octree_cache.h: the shared core of the variants that keep every record in one Octree
+ * (tra, lck, wf). They differ only in their Access policy, which each variant's file
+ * defines:
+ *   Guard guard() const      held around every lookup and insert (a no-op, or a lock)
+ *   OctreeCounters& counters()   where this thread's insert counts its CAS races
+ *   void add_stats(CacheStats&) const   the policy's own overhead (lock wait, summed counters)
+ * LW keeps one octree per thread besides the global one and so stands on its own (lw.cpp).
+ */
+#pragma once
+#include "cache/cache.h"
+
+namespace icr {
+
+// Counters that any cache over an octree reports.
+inline CacheStats octree_stats(const Octree& tree) {
+  CacheStats s;
+  s.records = s.records_inserted = tree.records_reserved();
+  s.records_lost = lost_records(tree);
+  s.cache_bytes = tree.bytes();
+  return s;
+}
+
+template <class Access>
+class OctreeCache final : public IrradianceCache {
+ public:
+  OctreeCache(CacheVariant variant, const CacheConfig& c)
+      : variant_(variant), tree_(c.lo, c.hi, c.max_bytes, c.accuracy) {}
+  CacheVariant variant() const override { return variant_; }
+  bool lookup(Vec3 x, Vec3 n, uint32_t level, Vec3& e) override {
+    const auto guard = access_.guard();
+    return tree_.interpolate(x, n, level, e);
+  }
+  void insert(const Record& r) override {
+    const auto guard = access_.guard();
+    tree_.insert(r, access_.counters());
+  }
+  const Octree& global() const override { return tree_; }
+  CacheStats stats() const override {
+    CacheStats s = octree_stats(tree_);
+    access_.add_stats(s);
+    return s;
+  }
+
+ private:
+  CacheVariant variant_;
+  Octree tree_;
+  mutable Access access_;
+};
+
+}  // namespace icr

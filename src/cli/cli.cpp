@@ -1,0 +1,78 @@
+/*
+ * cli.cpp: see cli.h.
+ */
+#include "cli/cli.h"
+
+#include <cstdio>
+#include <cstring>
+#include <new>
+
+#include <OpenImageIO/oiioversion.h>
+#include <embree3/rtcore_config.h>
+#include <tbb/version.h>
+
+#include "cache/octree.h"
+#include "cli/render_command.h"
+#include "core/error.h"
+
+namespace icr::cli {
+namespace {
+
+std::string version_line() {
+  return std::string("icrender ") + ICRENDER_VERSION + " (Embree " + std::to_string(RTC_VERSION_MAJOR) + "." +
+         std::to_string(RTC_VERSION_MINOR) + "." + std::to_string(RTC_VERSION_PATCH) + ", oneTBB " +
+         TBB_VERSION_STRING + ", OpenImageIO " + OIIO_VERSION_STRING + ")";
+}
+
+// One line per parse error. CLI11's own "simple" message adds a "Run with --help" line.
+std::string parse_failure_line(const CLI::App*, const CLI::Error& e) {
+  std::string what = e.what();
+  for (const char* prefix : {"The following arguments were not expected: ", "The following argument was not expected: "})
+    if (what.rfind(prefix, 0) == 0) what = "unknown option or argument: " + what.substr(std::strlen(prefix)) + " (see --help)";
+  return "icrender: error: " + one_line(what) + "\n";
+}
+
+int report_error(const char* what) {
+  std::fprintf(stderr, "icrender: error: %s\n", one_line(what).c_str());
+  return 1;
+}
+
+// Runs the render, turning every exception into one error line and exit status 1.
+int run_reporting_errors(const Options& o) {
+  try {
+    return run_render(o);
+  } catch (const InputError& e) {
+    return report_error(e.what());
+  } catch (const CacheFull& e) {
+    return report_error(("--cache-mb " + std::to_string(o.cache_mb) + ": " + e.what() + "; raise --cache-mb").c_str());
+  } catch (const std::bad_alloc&) {
+    return report_error("out of memory");
+  } catch (const std::exception& e) {
+    return report_error(e.what());
+  } catch (...) {
+    return report_error("unexpected failure");
+  }
+}
+
+}  // namespace
+
+int run_command_line(int argc, char** argv) {
+  if (argc >= 2 && argv[1][0] != '-' && std::strcmp(argv[1], "render") != 0) {
+    std::fprintf(stderr, "icrender: error: unknown command '%s' (expected: render; see --help)\n", one_line(argv[1]).c_str());
+    return 2;
+  }
+  CLI::App app{"icrender: global illumination through a shared irradiance cache"};
+  app.set_version_flag("--version", version_line());
+  app.require_subcommand(1);
+  app.failure_message(parse_failure_line);
+  Options o;
+  add_render_options(*app.add_subcommand("render", "render a scene file to an image"), o);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);  // 0 for --help and --version
+  }
+  return run_reporting_errors(o);
+}
+
+}  // namespace icr::cli

@@ -1,0 +1,176 @@
+/*
+ * render_command.cpp: see render_command.h.
+ *
+ * Everything that can be checked is checked before the render starts and before anything is
+ * written: the output and --stats paths, the options, the scene file, the meshes, materials and
+ * textures. The images are written only after complete renders, the statistics last.
+ */
+#include "cli/render_command.h"
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include "cache/cache_file.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "film/image_io.h"
+#include "render/animation.h"
+#include "render/renderer.h"
+#include "render/stats.h"
+#include "scene/assets.h"
+
+namespace icr::cli {
+namespace {
+namespace fs = std::filesystem;
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+double peak_rss_mb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return double(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+void check_output_files(const Options& o) {
+  with_context("-o", [&] { check_output_path(o.output); });
+  if (o.frames > 1 && o.output.find('%') != std::string::npos) fail("-o " + o.output + ": '%' is not allowed");
+  if (!o.stats.empty()) {
+    with_context("--stats", [&] { check_writable_file(o.stats); });
+    std::error_code ec;
+    if (fs::weakly_canonical(o.stats, ec) == fs::weakly_canonical(o.output, ec))
+      fail("--stats " + o.stats + ": same file as the output image");
+  }
+  if (!o.cache_out.empty()) with_context("--cache-out", [&] { check_writable_file(o.cache_out); });
+  if (!o.video.empty() && std::system("command -v ffmpeg >/dev/null 2>&1") != 0)
+    fail("--video " + o.video + ": ffmpeg is not installed (apt-get install ffmpeg, or ./setup.sh --extras)");
+}
+
+void check_combinations(const Options& o, const SceneDesc& desc, CacheVariant variant) {
+  if (variant == CacheVariant::tra && o.threads > 1)
+    fail("--cache tra: the traditional cache is single-threaded; use --threads 1 or another variant");
+  if ((!o.cache_in.empty() || !o.cache_out.empty()) && desc.render.gi != GiMode::ic)
+    fail(std::string(o.cache_in.empty() ? "--cache-out" : "--cache-in") + ": needs --gi ic");
+}
+
+void print_load_notes(const Scene& scene) {
+  if (!scene.report.unsupported.empty()) {
+    std::string terms;
+    for (const auto& t : scene.report.unsupported) terms += (terms.empty() ? "" : ", ") + t;
+    std::cerr << "icrender: note: unsupported MTL terms ignored: " << terms << "\n";
+  }
+  if (scene.report.degenerate_skipped)
+    std::cerr << "icrender: note: skipped " << scene.report.degenerate_skipped << " degenerate triangles\n";
+}
+
+RenderOptions render_options(const Options& o, CacheVariant variant) {
+  RenderOptions options;
+  options.threads = o.threads;
+  options.cache = variant;
+  options.tile = o.tile;
+  options.cache_max_bytes = size_t(o.cache_mb) << 20;
+  options.progress = !o.quiet && isatty(STDERR_FILENO);  // a progress line only on a terminal
+  return options;
+}
+
+// Encodes the numbered frames with ffmpeg (checked to exist before rendering).
+void encode_video(const Options& o, const std::vector<fs::path>& frames) {
+  std::string pattern = frames.front().string();
+  const auto at = pattern.rfind("_0001");
+  if (at != std::string::npos) pattern.replace(at, 5, "_%04d");
+  const std::string command = "ffmpeg -loglevel error -y -framerate 25 -i '" + pattern +
+                              "' -pix_fmt yuv420p -vf 'scale=trunc(iw/2)*2:trunc(ih/2)*2' '" + o.video + "'";
+  if (std::system(command.c_str()) != 0) fail("--video " + o.video + ": ffmpeg failed");
+}
+
+// What the frames left behind: the images written so far, per-frame statistics.
+struct FramesOutput {
+  std::vector<fs::path> written;
+  nlohmann::json frames = nlohmann::json::array();
+  double later_frames_seconds = 0;  // frames 2..F, for the mean FPS
+  Film last;
+};
+
+// Frames: the camera moves (orbit or keyframes), the cache lives on.
+void render_frames(const Options& o, const SceneDesc& desc, Renderer& renderer, RenderStats& stats, FramesOutput& out) {
+  const bool moving = o.orbit || !desc.camera_path.empty();
+  for (int f = 0; f < o.frames; ++f) {
+    if (moving) renderer.set_camera(camera_for_frame(desc, f, o.frames, o.orbit));
+    RenderStats frame;
+    out.last = renderer.render_frame(frame);
+    const auto t_write = std::chrono::steady_clock::now();
+    const auto path = frame_path(o.output, f, o.frames);
+    with_context("-o", [&] { write_image(path, out.last); });
+    out.written.push_back(path);
+    stats.write_s += seconds_since(t_write);
+    add_frame(stats, frame);
+    out.frames.push_back(frame_to_json(f, frame));
+    if (f > 0) out.later_frames_seconds += frame.render_s;
+  }
+}
+
+void write_run_stats(const Options& o, const RenderStats& stats, const FramesOutput& out) {
+  nlohmann::json j = stats_to_json(stats);
+  j["peak_rss_mb"] = peak_rss_mb();
+  if (o.frames > 1) {
+    j["frames"] = out.frames;
+    j["mean_fps_2_to_f"] = out.later_frames_seconds > 0 ? double(o.frames - 1) / out.later_frames_seconds : 0.0;
+  }
+  with_context("--stats", [&] { write_stats(o.stats, j); });
+}
+
+// Removes the run's images unless it completes: a failed run leaves no image behind.
+struct RemoveImagesUnlessDone {
+  const std::vector<fs::path>* written = nullptr;
+  bool done = false;
+  ~RemoveImagesUnlessDone() {
+    std::error_code ec;
+    if (!done && written)
+      for (const auto& path : *written) fs::remove(path, ec);
+  }
+};
+
+}  // namespace
+
+int run_render(const Options& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  check_output_files(o);
+  const CacheVariant variant = with_context("--cache:", [&] { return parse_cache_variant(o.cache); });
+  SceneDesc desc = load_scene_desc(o.scene, AssetPaths(o.assets));
+  apply_overrides(o, desc);
+  check_combinations(o, desc, variant);
+  const Scene scene = load_scene(desc);
+  RenderStats stats;
+  stats.load_s = seconds_since(t0);
+  if (!o.quiet) print_load_notes(scene);
+
+  Renderer renderer(scene, desc, render_options(o, variant));  // runs its frames in an arena of o.threads
+  if (renderer.lights().empty())
+    std::cerr << "icrender: warning: " << o.scene << ": the scene has no light; the image will be black\n";
+  const uint64_t fingerprint = scene_fingerprint(scene);
+  if (!o.cache_in.empty()) {
+    const uint64_t loaded = with_context("--cache-in", [&] { return load_cache(o.cache_in, *renderer.cache(), fingerprint); });
+    if (!o.quiet) std::cerr << "icrender: loaded " << loaded << " records from " << o.cache_in << "\n";
+  }
+
+  FramesOutput out;
+  RemoveImagesUnlessDone cleanup{&out.written};
+  render_frames(o, desc, renderer, stats, out);
+  if (!o.cache_out.empty()) with_context("--cache-out", [&] { save_cache(o.cache_out, renderer.cache()->global(), fingerprint); });
+  if (!o.video.empty()) encode_video(o, out.written);
+  if (!o.stats.empty()) write_run_stats(o, stats, out);
+  cleanup.done = true;
+  if (!o.quiet)
+    std::cerr << "icrender: wrote " << (o.frames > 1 ? std::to_string(o.frames) + " frames to " : "")
+              << out.written.back().string() << " (" << out.last.width << "x" << out.last.height << ", "
+              << stats.render_s << " s render, " << stats.totals.records_created << " records)\n";
+  return 0;
+}
+
+}  // namespace icr::cli
