@@ -1,11 +1,28 @@
 #!/usr/bin/env bash
 # setup.sh: installs what icrender needs (Debian packages, only those missing), configures and
-# builds it in build/ (Release). Usage: ./setup.sh [extra cmake arguments]
+# builds it in build/ (Release).
+#
+#   ./setup.sh [--extras] [extra cmake arguments]
+#
+# --extras also installs the packages of the optional features: ffmpeg (icrender --video) and, for
+# the perf/ scripts, python3-matplotlib (perf/figure1 and perf/animation's plots), linux-perf
+# (perf/profile) and povray (perf/peers/peers). Every other argument goes to cmake, e.g.
+# ./setup.sh --extras -DICRENDER_TESTS=OFF.
 set -euo pipefail
 cd "$(dirname "$0")"
 
 packages=(cmake g++ make pkg-config libtbb-dev libembree-dev libopenimageio-dev openimageio-tools
           libtinyobjloader-dev nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev)
+extras=(ffmpeg python3-matplotlib linux-perf povray)
+cmake_args=()
+for arg in "$@"; do
+  if [ "$arg" = "--extras" ]; then
+    packages+=("${extras[@]}")
+  else
+    cmake_args+=("$arg")
+  fi
+done
+
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -18,6 +35,6 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release ${cmake_args[@]+"${cmake_args[@]}"} >/dev/null
 cmake --build build -j"$(nproc)"
 echo "setup: built build/icrender"

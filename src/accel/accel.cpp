@@ -12,21 +12,18 @@ namespace {
 
 bool valid_direction(Vec3 d) { return is_finite(d) && dot(d, d) > 1e-20f; }
 
-void report_embree_error(void*, RTCError code, const char* message) {
-  if (code != RTC_ERROR_NONE) throw std::runtime_error(std::string("Embree: ") + (message ? message : "error"));
-}
-
 }  // namespace
 
 Accel::Accel(const Scene& scene) : scene_(scene) {
   device_ = rtcNewDevice(nullptr);
   if (!device_) throw std::runtime_error("Embree: cannot create a device");
-  rtcSetDeviceErrorFunction(device_, report_embree_error, nullptr);
+  rtcSetDeviceErrorFunction(device_, record_error, &errors_);
   rtc_scene_ = rtcNewScene(device_);
   rtcSetSceneBuildQuality(rtc_scene_, RTC_BUILD_QUALITY_HIGH);
   RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
   auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
                                                                3 * sizeof(float), scene.positions.size()));
+  if (!vertices) fail_building(geom, "allocating the vertex buffer");
   for (size_t i = 0; i < scene.positions.size(); ++i) {
     vertices[3 * i] = scene.positions[i].x;
     vertices[3 * i + 1] = scene.positions[i].y;
@@ -34,13 +31,33 @@ Accel::Accel(const Scene& scene) : scene_(scene) {
   }
   auto* triangles = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                                                    3 * sizeof(uint32_t), scene.triangle_count()));
+  if (!triangles) fail_building(geom, "allocating the index buffer");
   std::memcpy(triangles, scene.indices.data(), scene.indices.size() * sizeof(uint32_t));
   rtcCommitGeometry(geom);
   rtcAttachGeometry(rtc_scene_, geom);
   rtcReleaseGeometry(geom);
   rtcCommitScene(rtc_scene_);
+  throw_if_failed("building the acceleration structure");
   // Offsets scale with the scene's coordinates: float error grows with |p|.
   offset_scale_ = 2e-5f * std::max(1e-3f, max_abs_component(vmax(-scene.bounds.lo, scene.bounds.hi)));
+}
+
+void Accel::record_error(void* log, RTCError code, const char* message) {
+  if (code == RTC_ERROR_NONE) return;
+  auto* errors = static_cast<ErrorLog*>(log);
+  const std::lock_guard<std::mutex> lock(errors->mutex);  // Embree may call from its own threads
+  if (errors->first.empty()) errors->first = message ? message : "error code " + std::to_string(int(code));
+}
+
+void Accel::fail_building(RTCGeometry geometry, const char* step) {
+  rtcReleaseGeometry(geometry);
+  throw_if_failed(step);
+  throw std::runtime_error(std::string("Embree, ") + step + ": failed");
+}
+
+void Accel::throw_if_failed(const char* step) {
+  const std::lock_guard<std::mutex> lock(errors_.mutex);
+  if (!errors_.first.empty()) throw std::runtime_error(std::string("Embree, ") + step + ": " + errors_.first);
 }
 
 Accel::~Accel() {

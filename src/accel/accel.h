@@ -5,6 +5,8 @@
  */
 #pragma once
 #include <cstdint>
+#include <mutex>
+#include <string>
 
 #include <embree3/rtcore.h>
 
@@ -49,7 +51,18 @@ class Accel {
   bool segment_occluded(Vec3 p, Vec3 geometric_normal, Vec3 q, RayKind kind, RayCounts& counts) const;
 
  private:
+  // Embree reports errors through a callback inside its own frames, where throwing is not
+  // allowed: the callback records the first message and build steps throw after the call.
+  struct ErrorLog {
+    std::mutex mutex;
+    std::string first;
+  };
+  static void record_error(void* log, RTCError code, const char* message);
+  void throw_if_failed(const char* step);
+  [[noreturn]] void fail_building(RTCGeometry geometry, const char* step);
+
   const Scene& scene_;
+  ErrorLog errors_;
   RTCDevice device_ = nullptr;
   RTCScene rtc_scene_ = nullptr;
   float offset_scale_ = 1e-4f;
