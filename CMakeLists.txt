@@ -55,8 +55,18 @@ function(icr_part name)
   target_link_libraries(icr_${name} PUBLIC ${P_DEPENDS} ${P_LIBS})
 endfunction()
 
-icr_part(core SOURCES src/core/sampling.cpp src/core/error.cpp src/core/atomic_file.cpp src/core/progress.cpp)
-icr_part(scene DEPENDS core LIBS tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json PkgConfig::OIIO
+icr_part(core LIBS TBB::tbb ${CMAKE_DL_LIBS}
+  SOURCES src/core/sampling.cpp src/core/error.cpp src/core/atomic_file.cpp src/core/progress.cpp src/core/image_codec.cpp)
+set_target_properties(icr_core PROPERTIES POSITION_INDEPENDENT_CODE ON)  # the image module links it too
+target_compile_definitions(icr_core PRIVATE ICRENDER_MODULE_DIR="${CMAKE_BINARY_DIR}")
+
+# The image module: the only code that links OpenImageIO (263 shared libraries, 0.45 s to load),
+# dlopen'ed on first use (core/image_codec.h); it lives beside the icrender executable.
+add_library(icrender_oiio MODULE src/oiio/oiio_codec.cpp)
+target_link_libraries(icrender_oiio PRIVATE icr_core PkgConfig::OIIO)
+set_target_properties(icrender_oiio PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+icr_part(scene DEPENDS core LIBS tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json
   SOURCES src/scene/assets.cpp src/scene/camera.cpp src/scene/texture.cpp src/scene/mesh.cpp
           src/scene/scene_desc.cpp src/scene/scene.cpp)
 target_compile_definitions(icr_scene PRIVATE ICRENDER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
@@ -66,7 +76,7 @@ icr_part(cache DEPENDS core LIBS TBB::tbb
   SOURCES src/cache/octree.cpp src/cache/cache.cpp src/cache/tra.cpp src/cache/lck.cpp src/cache/lw.cpp
           src/cache/wf.cpp src/cache/cache_file.cpp)
 icr_part(gi DEPENDS core scene accel light cache SOURCES src/gi/record_compute.cpp src/gi/path_tracer.cpp)
-icr_part(film DEPENDS core LIBS PkgConfig::OIIO SOURCES src/film/film.cpp src/film/image_io.cpp)
+icr_part(film DEPENDS core SOURCES src/film/film.cpp src/film/image_io.cpp)
 icr_part(tasks DIR tasks DEPENDS core scene accel light cache gi film LIBS TBB::tbb
   SOURCES tasks/tile_trace.cpp tasks/cached_indirect.cpp tasks/irradiance_evaluate.cpp tasks/cache_insert.cpp
           tasks/task_graph.cpp)
@@ -77,11 +87,15 @@ icr_part(render DEPENDS core scene accel light cache gi film tasks LIBS TBB::tbb
 add_library(icrender_core INTERFACE)
 target_link_libraries(icrender_core INTERFACE icr_render)
 target_compile_definitions(icrender_core INTERFACE ICRENDER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+add_dependencies(icrender_core icrender_oiio)
 
 icr_part(cli DEPENDS render LIBS CLI11::CLI11 SOURCES src/cli/options.cpp src/cli/render_command.cpp src/cli/cli.cpp)
 target_compile_definitions(icr_cli PRIVATE ICRENDER_VERSION="${PROJECT_VERSION}")
+# --version names OpenImageIO's version from its header alone: no library is loaded for it.
+target_include_directories(icr_cli PRIVATE $<TARGET_PROPERTY:PkgConfig::OIIO,INTERFACE_INCLUDE_DIRECTORIES>)
 add_executable(icrender src/cli/main.cpp)
 target_link_libraries(icrender PRIVATE icr_cli)
+add_dependencies(icrender icrender_oiio)
 
 if(ICRENDER_FUZZ)
   add_subdirectory(tests/fuzz)

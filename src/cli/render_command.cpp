@@ -18,6 +18,7 @@
 #include "cache/cache_file.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/image_codec.h"
 #include "film/image_io.h"
 #include "render/animation.h"
 #include "render/renderer.h"
@@ -141,6 +142,8 @@ struct RemoveImagesUnlessDone {
 int run_render(const Options& o) {
   const auto t0 = std::chrono::steady_clock::now();
   check_output_files(o);
+  // Textures and the output image need the image module: load it while the scene loads.
+  const ImageCodecPreload image_module;
   const CacheVariant variant = with_context("--cache:", [&] { return parse_cache_variant(o.cache); });
   SceneDesc desc = load_scene_desc(o.scene, AssetPaths(o.assets));
   apply_overrides(o, desc);

@@ -3,11 +3,12 @@
  */
 #include "film/image_io.h"
 
-#include <OpenImageIO/imageio.h>
+#include <memory>
 
 #include "core/atomic_file.h"
 #include "core/color.h"
 #include "core/error.h"
+#include "core/image_codec.h"
 
 namespace icr {
 namespace fs = std::filesystem;
@@ -38,30 +39,27 @@ void write_image(const fs::path& path, const Film& film) {
       const float v = film.pixels[i][c];
       data[3 * i + size_t(c)] = png ? linear_to_srgb(std::clamp(v, 0.0f, 1.0f)) : v;
     }
+  const ImageCodec& codec = image_codec();
   write_file_atomically(path, [&](const fs::path& temporary) {
-    QuietStderr quiet;  // libpng would print its own copy of any error
-    auto out = OIIO::ImageOutput::create(temporary.string());
-    if (!out) fail(path.string() + ": no image writer for '" + ext + "': " + OIIO::geterror());
-    OIIO::ImageSpec spec(film.width, film.height, 3, png ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
-    if (ext == ".exr") spec.attribute("compression", "zip");
-    if (!(out->open(temporary.string(), spec) && out->write_image(OIIO::TypeDesc::FLOAT, data.data()) && out->close()))
-      fail(path.string() + ": cannot write image: " + out->geterror());
+    std::string error;
+    if (!codec.write_rgb(temporary.string(), film.width, film.height, data.data(), png, error))
+      fail(path.string() + ": cannot write image: " + error);
   });
 }
 
 Film read_image(const fs::path& path) {
-  QuietStderr quiet;
-  auto in = OIIO::ImageInput::open(path.string());
-  if (!in) fail(path.string() + ": cannot read image: " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = in->spec();
-  Film film(spec.width, spec.height);
-  std::vector<float> data(size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels));
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, data.data()))
-    fail(path.string() + ": cannot decode image: " + in->geterror());
-  const bool encoded = spec.format.basetype == OIIO::TypeDesc::UINT8;
+  std::string error;
+  const std::unique_ptr<ImageReader> in = image_codec().open(path.string(), error);
+  if (!in) fail(path.string() + ": cannot read image: " + error);
+  Film film(in->width(), in->height());
+  const int channels = in->channels();
+  std::vector<float> data(film.pixels.size() * size_t(channels));
+  if (!in->read_rows(0, in->height(), channels, data.data()))
+    fail(path.string() + ": cannot decode image: " + in->error());
+  const bool encoded = in->integer_encoded();
   for (size_t i = 0; i < film.pixels.size(); ++i)
     for (int c = 0; c < 3; ++c) {
-      const float v = data[i * size_t(spec.nchannels) + size_t(std::min(c, spec.nchannels - 1))];
+      const float v = data[i * size_t(channels) + size_t(std::min(c, channels - 1))];
       film.pixels[i][c] = encoded ? srgb_to_linear(v) : v;
     }
   return film;

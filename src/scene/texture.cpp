@@ -3,10 +3,11 @@
  */
 #include "scene/texture.h"
 
-#include <OpenImageIO/imageio.h>
+#include <memory>
 
 #include "core/color.h"
 #include "core/error.h"
+#include "core/image_codec.h"
 
 namespace icr {
 
@@ -18,29 +19,29 @@ constexpr int kStripRows = 64;
 
 Texture Texture::load(const std::filesystem::path& path, const std::string& referrer) {
   const std::string name = path.string();
-  QuietStderr quiet;  // libpng prints to stderr as well as reporting through OpenImageIO
-  auto input = OIIO::ImageInput::open(name);
-  if (!input) fail(referrer + ": cannot read texture " + name + ": " + OIIO::geterror());
-  const OIIO::ImageSpec spec = input->spec();
+  const ImageCodec& codec = image_codec();
+  std::string error;
+  const std::unique_ptr<ImageReader> input = codec.open(name, error);
+  if (!input) fail(referrer + ": cannot read texture " + name + ": " + error);
+  const int width = input->width(), height = input->height();
   // The header can claim anything: refuse absurd sizes before allocating for them.
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.depth > 1 || spec.width > kMaxTextureSide ||
-      spec.height > kMaxTextureSide || size_t(spec.width) * size_t(spec.height) > kMaxTexels)
-    fail(referrer + ": texture " + name + " has an unusable size (" + std::to_string(spec.width) + "x" +
-         std::to_string(spec.height) + ", " + std::to_string(spec.nchannels) + " channels)");
-  const int channels = std::min(spec.nchannels, 3);
-  const bool encoded = spec.format.basetype == OIIO::TypeDesc::UINT8 ||
-                       spec.format.basetype == OIIO::TypeDesc::UINT16;
+  if (width <= 0 || height <= 0 || input->channels() <= 0 || input->depth() > 1 || width > kMaxTextureSide ||
+      height > kMaxTextureSide || size_t(width) * size_t(height) > kMaxTexels)
+    fail(referrer + ": texture " + name + " has an unusable size (" + std::to_string(width) + "x" +
+         std::to_string(height) + ", " + std::to_string(input->channels()) + " channels)");
+  const int channels = std::min(input->channels(), 3);
+  const bool encoded = input->integer_encoded();
   Texture tex;
-  tex.full_.width = spec.width;
-  tex.full_.height = spec.height;
+  tex.full_.width = width;
+  tex.full_.height = height;
   // In strips, so a file with too little data fails before the full allocation.
   std::vector<float> raw;
-  for (int y0 = 0; y0 < spec.height; y0 += kStripRows) {
-    const int y1 = std::min(spec.height, y0 + kStripRows);
-    raw.assign(size_t(y1 - y0) * size_t(spec.width) * size_t(channels), 0.0f);
-    if (!input->read_scanlines(0, 0, spec.y + y0, spec.y + y1, 0, 0, channels, OIIO::TypeDesc::FLOAT, raw.data()))
-      fail(referrer + ": cannot decode texture " + name + ": " + input->geterror());
-    if (y0 == 0) tex.full_.pixels.reserve(size_t(spec.width) * size_t(spec.height));  // the data is there
+  for (int y0 = 0; y0 < height; y0 += kStripRows) {
+    const int y1 = std::min(height, y0 + kStripRows);
+    raw.assign(size_t(y1 - y0) * size_t(width) * size_t(channels), 0.0f);
+    if (!input->read_rows(y0, y1, channels, raw.data()))
+      fail(referrer + ": cannot decode texture " + name + ": " + input->error());
+    if (y0 == 0) tex.full_.pixels.reserve(size_t(width) * size_t(height));  // the data is there
     for (size_t i = 0; i < raw.size() / size_t(channels); ++i) {
       const float* p = &raw[i * size_t(channels)];
       Vec3 c = channels >= 3 ? Vec3(p[0], p[1], p[2]) : Vec3(p[0]);

@@ -1,5 +1,6 @@
 /*
- * texture.h: an RGB texture held in linear floats, read once with OpenImageIO.
+ * texture.h: an RGB texture held in linear floats, read once through the image codec
+ * (core/image_codec.h: OpenImageIO).
  * 8-bit images (JPG, PNG) are sRGB-decoded on load; float images are taken as linear.
  * Lookups are bilinear with repeat wrapping; v = 0 is the bottom row (OBJ convention).
  * Besides the full image it keeps a box-filtered copy of at most kCoarseSide texels a side for

@@ -1,0 +1,68 @@
+/*
+ * image_codec.h: reading and writing image files through a module loaded on first use.
+ *
+ * OpenImageIO brings 260 shared libraries whose loading and relocation cost about 0.45 s per
+ * process. The executable therefore does not link it: the codec (src/oiio, built as the
+ * module libicrender_oiio.so) is dlopen'ed the first time an image is read or written, and
+ * preload_image_codec() starts that load on a TBB worker while the scene loads, so that a
+ * render pays for it only where nothing else is running. --version, --help and refusals of
+ * bad options never load it.
+ *
+ * The module is looked for beside the running executable, then in the build folder it was
+ * built in. A missing or broken module is an InputError naming the path tried.
+ */
+#pragma once
+#include <memory>
+#include <string>
+
+#include <tbb/task_group.h>
+
+namespace icr {
+
+// An open image file, read in rows (so a file with too little data fails before the
+// caller allocates the whole image).
+class ImageReader {
+ public:
+  virtual ~ImageReader() = default;
+  virtual int width() const = 0;
+  virtual int height() const = 0;
+  virtual int channels() const = 0;
+  virtual int depth() const = 0;              // 1 for 2D images
+  virtual bool integer_encoded() const = 0;   // 8- or 16-bit integers: sRGB-encoded by convention
+  // Rows [y0, y1) of the first `channels` channels as floats; false with error() on failure.
+  virtual bool read_rows(int y0, int y1, int channels, float* out) = 0;
+  virtual std::string error() const = 0;
+};
+
+// The module's interface (a table of functions, versioned: a stale module is refused).
+struct ImageCodec {
+  static constexpr int kVersion = 1;
+  int version = kVersion;
+  const char* library_version = "";
+  // Null with `error` set when the file cannot be opened as an image.
+  std::unique_ptr<ImageReader> (*open)(const std::string& path, std::string& error) = nullptr;
+  // Writes RGB floats (`width * height * 3`), as 8-bit (sRGB-encoded by the caller) when
+  // `eight_bit`, else as floats; the format follows the file name's extension.
+  bool (*write_rgb)(const std::string& path, int width, int height, const float* rgb, bool eight_bit,
+                    std::string& error) = nullptr;
+};
+
+// The codec, loading the module on the first call (thread-safe; later calls are free).
+const ImageCodec& image_codec();
+
+// Starts loading the module on a TBB worker; the destructor waits for it.
+class ImageCodecPreload {
+ public:
+  ImageCodecPreload();
+  ~ImageCodecPreload();
+  ImageCodecPreload(const ImageCodecPreload&) = delete;
+  ImageCodecPreload& operator=(const ImageCodecPreload&) = delete;
+
+ private:
+  tbb::task_group loading_;
+};
+
+}  // namespace icr
+
+// The one symbol the module exports.
+extern "C" const icr::ImageCodec* icrender_image_codec();
