@@ -1,33 +1,146 @@
 /*
- * imgcompare.cpp: icrender-compare A B [--clamp C]: prints the RMSE between two images (each
- * pixel clamped to [0, C] first, default 1, the pbrt-v2 comparison's convention) and both means.
- * Used by the perf/ scripts and for checking references by hand.
+ * imgcompare.cpp: icrender-compare, the one image comparison of the perf/ scripts (perflib.compare)
+ * and for checking references by hand:
+ *
+ *   icrender-compare A B [--clamp C] [--minus-a A2] [--minus-b B2] [--shrink-b K] [--mask M --mask-max T]
+ *
+ * Prints the RMSE between A and B, each pixel value clamped to [0, C] first (default 1, the
+ * pbrt-v2 comparison's convention; icr::rmse), and both images' means, as one line of JSON.
+ *   --minus-a A2, --minus-b B2: compare A - A2 and/or B - B2 instead (e.g. an image's indirect
+ *     part: the image minus a --gi none render at the same seed and spp);
+ *   --shrink-b K: B first averaged over K x K pixel blocks (a reference rendered K times larger);
+ *   --mask M --mask-max T: only the pixels where M's largest channel is at most T.
+ * JSON: rmse, mean_a, mean_b (mean of the channels over the compared pixels), min_a, max_a, min_b,
+ * max_b (over channels and compared pixels), pixels, kept (pixels compared), negative_a,
+ * negative_b (compared pixels with a channel below -1e-4). Exit 1 on unreadable or mismatched
+ * images, 2 on bad usage.
  */
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <string>
+#include <vector>
 
+#include "core/error.h"
 #include "film/film.h"
 #include "film/image_io.h"
-#include "core/error.h"
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: icrender-compare A B [--clamp C] [--minus-a A2] [--minus-b B2] [--shrink-b K] [--mask M --mask-max T]\n";
+
+void require_size(const icr::Film& f, const icr::Film& like, const std::string& what) {
+  if (f.width != like.width || f.height != like.height)
+    icr::fail(what + ": " + std::to_string(f.width) + "x" + std::to_string(f.height) + ", expected " +
+              std::to_string(like.width) + "x" + std::to_string(like.height));
+}
+
+icr::Film minus(const icr::Film& a, const std::string& path, const std::string& option) {
+  const icr::Film b = icr::read_image(path);
+  require_size(b, a, option + " " + path);
+  icr::Film out = a;
+  for (size_t i = 0; i < out.pixels.size(); ++i) out.pixels[i] -= b.pixels[i];
+  return out;
+}
+
+icr::Film shrink(const icr::Film& f, int k) {
+  if (f.width % k != 0 || f.height % k != 0)
+    icr::fail("--shrink-b " + std::to_string(k) + ": B's size is not a multiple of it");
+  icr::Film out(f.width / k, f.height / k);
+  for (int y = 0; y < out.height; ++y)
+    for (int x = 0; x < out.width; ++x) {
+      icr::Vec3 sum;
+      for (int dy = 0; dy < k; ++dy)
+        for (int dx = 0; dx < k; ++dx) sum += f.at(x * k + dx, y * k + dy);
+      out.at(x, y) = sum / float(k * k);
+    }
+  return out;
+}
+
+struct Summary {
+  double sum = 0, min = std::numeric_limits<double>::infinity(), max = -std::numeric_limits<double>::infinity();
+  size_t negative = 0;
+  void add(const icr::Vec3& p) {
+    for (int c = 0; c < 3; ++c) {
+      sum += p[c];
+      min = std::min(min, double(p[c]));
+      max = std::max(max, double(p[c]));
+    }
+    if (std::min(p.x, std::min(p.y, p.z)) < -1e-4f) ++negative;
+  }
+};
+
+}  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 3) {
-    std::fprintf(stderr, "usage: icrender-compare A B [--clamp C]\n");
+  std::vector<std::string> positional;
+  std::string minus_a, minus_b, mask_path;
+  float clamp = 1.0f, mask_max = std::numeric_limits<float>::infinity();
+  int shrink_b = 1;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const bool has_value = i + 1 < argc;
+    if (arg.rfind("--", 0) != 0) {
+      positional.push_back(arg);
+    } else if (has_value && arg == "--clamp") {
+      clamp = std::strtof(argv[++i], nullptr);
+    } else if (has_value && arg == "--minus-a") {
+      minus_a = argv[++i];
+    } else if (has_value && arg == "--minus-b") {
+      minus_b = argv[++i];
+    } else if (has_value && arg == "--shrink-b") {
+      shrink_b = std::atoi(argv[++i]);
+    } else if (has_value && arg == "--mask") {
+      mask_path = argv[++i];
+    } else if (has_value && arg == "--mask-max") {
+      mask_max = std::strtof(argv[++i], nullptr);
+    } else {
+      std::fprintf(stderr, "icrender-compare: unknown option or missing value: %s\n%s", arg.c_str(), kUsage);
+      return 2;
+    }
+  }
+  if (positional.size() != 2 || shrink_b < 1 || !(clamp > 0)) {
+    std::fputs(kUsage, stderr);
     return 2;
   }
-  float clamp = 1.0f;
-  if (argc == 5 && std::string(argv[3]) == "--clamp") clamp = std::strtof(argv[4], nullptr);
   try {
-    const icr::Film a = icr::read_image(argv[1]), b = icr::read_image(argv[2]);
-    if (a.width != b.width || a.height != b.height) {
-      std::fprintf(stderr, "icrender-compare: sizes differ\n");
-      return 1;
+    icr::Film a = icr::read_image(positional[0]), b = icr::read_image(positional[1]);
+    if (shrink_b > 1) b = shrink(b, shrink_b);
+    require_size(b, a, "B " + positional[1] + (shrink_b > 1 ? " shrunk" : ""));
+    if (!minus_a.empty()) a = minus(a, minus_a, "--minus-a");
+    if (!minus_b.empty()) b = minus(b, minus_b, "--minus-b");
+    std::vector<bool> keep(a.pixels.size(), true);
+    if (!mask_path.empty()) {
+      const icr::Film m = icr::read_image(mask_path);
+      require_size(m, a, "--mask " + mask_path);
+      for (size_t i = 0; i < keep.size(); ++i) keep[i] = icr::max_component(m.pixels[i]) <= mask_max;
     }
-    const icr::Vec3 ma = a.mean(), mb = b.mean();
-    std::printf("{\"rmse\": %.6f, \"mean_a\": %.6f, \"mean_b\": %.6f}\n", icr::rmse(a, b, clamp),
-                (ma.x + ma.y + ma.z) / 3, (mb.x + mb.y + mb.z) / 3);
+    const size_t kept = size_t(std::count(keep.begin(), keep.end(), true));
+    if (kept == 0) icr::fail("--mask " + mask_path + ": no pixel is at most --mask-max");
+    // Pixels left out become 0 in both images, so they add nothing to icr::rmse's sum; its mean
+    // over all pixels is then rescaled to the pixels compared.
+    Summary sa, sb;
+    for (size_t i = 0; i < keep.size(); ++i) {
+      if (keep[i]) {
+        sa.add(a.pixels[i]);
+        sb.add(b.pixels[i]);
+      } else {
+        a.pixels[i] = b.pixels[i] = icr::Vec3(0.0f);
+      }
+    }
+    const double rmse = icr::rmse(a, b, clamp) * std::sqrt(double(keep.size()) / double(kept));
+    std::printf("{\"rmse\": %.9g, \"mean_a\": %.9g, \"mean_b\": %.9g, \"min_a\": %.9g, \"max_a\": %.9g, "
+                "\"min_b\": %.9g, \"max_b\": %.9g, \"pixels\": %zu, \"kept\": %zu, \"negative_a\": %zu, "
+                "\"negative_b\": %zu}\n",
+                rmse, sa.sum / double(3 * kept), sb.sum / double(3 * kept), sa.min, sa.max, sb.min, sb.max,
+                keep.size(), kept, sa.negative, sb.negative);
   } catch (const icr::InputError& e) {
+    std::fprintf(stderr, "icrender-compare: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
     std::fprintf(stderr, "icrender-compare: %s\n", e.what());
     return 1;
   }

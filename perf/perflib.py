@@ -1,15 +1,33 @@
-"""perflib.py: shared helpers for the perf/ scripts: locating the binary, running renders with
---stats, medians, machine facts and Markdown/CSV output. Runs are interleaved variant by
-variant so that a noisy neighbour slows every variant alike; results are medians.
+"""perflib.py: the one library of the perf/ scripts; each script is a main() over it.
 
-ICRENDER_BUILD names the build folder (default: the repository's build/); renders run with the
-repository root as working directory, so meshes resolve through ../shared/scenes."""
+- Set-up: `parser()` (every script's --quick, --build DIR, --results DIR and, where asked, --extra),
+  `parse_args()`, `use_build()`, `output_base()`, `require_binary()`, `require_tool()`,
+  `require_program()` (a Debian package's program, e.g. perf or povray), `pyplot()` (matplotlib,
+  or how to install it).
+- Scenes: `SCENES` (the paper's scenes and their stand-ins), `select_scenes()`, `missing_meshes()` /
+  `scene_available()` (mesh files resolved like the renderer does).
+- Rendering: `render()` (one `icrender render` with --stats; returns the stats JSON plus the
+  process's CPU and wall seconds), `interleaved()` (configurations rendered round by round in a
+  rotating order), `round_ratios()`, `lockstep()` (build/perf/icrender-lockstep).
+- Images: `compare()` and `image_stats()`, both through build/perf/icrender-compare
+  (perf/imgcompare.cpp): the RMSE of pixels clamped to [0, 1], optionally of differences of
+  images, over a mask, against a reference K times larger.
+- Statistics: `median()`, `median_range()`; machine facts: `machine_header()`, `load_average()`,
+  `Clock`.
+- Output: `markdown_table()`, `write_csv()`, `write_text()`, `write_table()` (Markdown + CSV).
+
+The build folder is --build, else $ICRENDER_BUILD, else the repository's build/. Renders run with
+the repository root as working directory, so meshes resolve through ../shared/scenes (and
+$ICRENDER_ASSETS). Results go to perf/results/ unless --results names another folder; quick runs
+write `NAME-quick*` beside the full `NAME*` files."""
+import argparse
 import csv
 import datetime
 import json
 import os
 import platform
 import resource
+import shutil
 import statistics
 import subprocess
 import sys
@@ -17,8 +35,7 @@ import tempfile
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-BUILD = os.environ.get("ICRENDER_BUILD", os.path.join(ROOT, "build"))
-BIN = os.path.join(BUILD, "icrender")
+RESULTS = os.path.join(ROOT, "perf", "results")
 
 # The paper's scenes and their stand-ins here.
 SCENES = {
@@ -30,140 +47,114 @@ SCENES = {
 }
 
 
-def machine_header():
-    cpu = platform.processor() or "cpu"
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    cpu = line.split(":", 1)[1].strip()
-                    break
-    except OSError:
-        pass
-    return "%s, %d cores, %s" % (cpu, os.cpu_count(), datetime.datetime.now().strftime("%Y-%m-%d %H:%M"))
+# --- Set-up ------------------------------------------------------------------------------------
+
+def use_build(folder):
+    """Takes the binaries from this build folder: icrender, perf/icrender-lockstep, perf/icrender-compare."""
+    global BUILD, BIN, LOCKSTEP, COMPARE
+    BUILD = os.path.abspath(folder)
+    BIN = os.path.join(BUILD, "icrender")
+    LOCKSTEP = os.path.join(BUILD, "perf", "icrender-lockstep")
+    COMPARE = os.path.join(BUILD, "perf", "icrender-compare")
+
+
+use_build(os.environ.get("ICRENDER_BUILD", os.path.join(ROOT, "build")))
+
+
+def parser(doc, quick, extra=None, results=True):
+    """An ArgumentParser with the script's doc block as --help and the options every script has:
+    --quick (its help: `quick`), --build DIR, --results DIR (unless results=False: a script that
+    writes no results file); --extra ARGS (more icrender arguments, split at spaces) when `extra`
+    gives its help."""
+    p = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--quick", action="store_true", help=quick)
+    p.add_argument("--build", default=None, metavar="DIR",
+                   help="build folder with icrender and perf/ (default $ICRENDER_BUILD or build/: %s)" % BUILD)
+    if results:
+        p.add_argument("--results", default=None, metavar="DIR",
+                       help="folder for the outputs (default perf/results; the file names stay the same)")
+    if extra:
+        p.add_argument("--extra", default="", metavar="ARGS", help=extra)
+    return p
+
+
+def parse_args(p, argv=None):
+    """p.parse_args(), then applies --build and --results."""
+    global RESULTS
+    a = p.parse_args(argv)
+    if a.build:
+        use_build(a.build)
+    if getattr(a, "results", None):
+        RESULTS = os.path.abspath(a.results)
+    return a
+
+
+def common_args(a):
+    """The --build and --results of parsed arguments `a`, to pass on to another perf/ script."""
+    return (["--build", a.build] if a.build else []) + \
+        (["--results", a.results] if getattr(a, "results", None) else [])
+
+
+def output_base(name, quick=False, out=""):
+    """Where a script's outputs go, without extension: `out` when given, else RESULTS/NAME[-quick]."""
+    base = out or os.path.join(RESULTS, name + ("-quick" if quick else ""))
+    os.makedirs(os.path.dirname(os.path.abspath(base)), exist_ok=True)
+    return base
 
 
 def require_binary():
     """Exits with a clear message when the icrender binary is not built."""
     if not (os.path.isfile(BIN) and os.access(BIN, os.X_OK)):
         sys.exit("perf: no icrender binary at %s. Build it (cmake -S . -B build-perf -DCMAKE_BUILD_TYPE=Release && "
-                 "cmake --build build-perf -j2) and point ICRENDER_BUILD at the build folder." % BIN)
+                 "cmake --build build-perf -j2) and point ICRENDER_BUILD (or --build) at the build folder." % BIN)
 
 
-def load_average():
-    """The 1/5/15-minute load averages as a string, e.g. '1.92 2.10 2.31'."""
+def require_tool(path):
+    """Exits with a clear message when a perf/ tool of the build folder (e.g. COMPARE) is not built."""
+    if not (os.path.isfile(path) and os.access(path, os.X_OK)):
+        sys.exit("perf: no %s: build the perf/ tools (cmake --build %s --target %s; ICRENDER_BENCHMARKS=ON, the "
+                 "default)" % (path, BUILD, os.path.basename(path)))
+
+
+def require_program(name, package):
+    """The path of program `name`, or exit saying which Debian package provides it."""
+    path = shutil.which(name)
+    if not path:
+        sys.exit("perf: %s is not installed (apt-get install %s, or ./setup.sh --extras)" % (name, package))
+    return path
+
+
+def pyplot():
+    """matplotlib.pyplot on the file-only Agg backend; exits saying how to install it when it is missing."""
     try:
-        return "%.2f %.2f %.2f" % os.getloadavg()
-    except OSError:
-        return "n/a"
+        import matplotlib
+    except ImportError:
+        hint = "" if sys.executable == "/usr/bin/python3" else \
+            " (and run the script itself, whose #!/usr/bin/python3 sees Debian's packages, not %s)" % sys.executable
+        sys.exit("perf: %s plots with matplotlib, which is not installed: apt-get install python3-matplotlib, or "
+                 "./setup.sh --extras%s" % (os.path.basename(sys.argv[0]), hint))
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    return plt
 
 
-class RenderError(RuntimeError):
-    pass
+# --- Scenes ------------------------------------------------------------------------------------
 
-
-def render(scene, args, out_dir, image="image.exr", fatal=True):
-    """Runs one render; returns its --stats JSON. On failure: exits (fatal) or raises RenderError."""
-    require_binary()
-    stats = os.path.join(out_dir, "stats.json")
-    image = os.path.join(out_dir, image)
-    cmd = [BIN, "render", os.path.join(ROOT, scene), "-o", image, "--stats", stats, "--quiet"] + list(args)
-    before, started = resource.getrusage(resource.RUSAGE_CHILDREN), time.monotonic()
-    result = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
-    wall = time.monotonic() - started
-    after = resource.getrusage(resource.RUSAGE_CHILDREN)
-    if result.returncode != 0:
-        message = "perf: %s failed (exit %d): %s" % (" ".join(cmd), result.returncode, result.stderr.strip())
-        if fatal:
-            sys.exit(message)
-        raise RenderError(message)
-    with open(stats) as f:
-        s = json.load(f)
-    # What the process got from the machine: CPU seconds (user + system) over its wall time, so
-    # "_cores" is how many cores it actually ran on, on average (loading included).
-    s["_wall_s"] = wall
-    s["_cpu_s"] = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
-    s["_cores"] = s["_cpu_s"] / wall if wall > 0 else 0.0
-    return s
-
-
-LOCKSTEP = os.path.join(BUILD, "perf", "icrender-lockstep")
-
-
-def lockstep(scene, variants, threads, args, out_dir):
-    """Runs an animation with every variant frame by frame in one process (perf/lockstep.cpp):
-    frame f of each variant within a second of the others. Returns {variant: stats} shaped like
-    icrender's --stats (frames, records, records_lost, cache.records_created, mean_fps_2_to_f),
-    with "_cores" the render's CPU seconds over its wall seconds. Raises RenderError on failure."""
-    if not (os.path.isfile(LOCKSTEP) and os.access(LOCKSTEP, os.X_OK)):
-        sys.exit("perf: no %s; build the perf tools (cmake --build build)" % LOCKSTEP)
-    out = os.path.join(out_dir, "lockstep.json")
-    cmd = [LOCKSTEP, os.path.join(ROOT, scene), "--json", out, "--threads", str(threads),
-           "--variants", ",".join(variants)] + list(args)
-    result = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
-    if result.returncode != 0:
-        raise RenderError("perf: %s failed (exit %d): %s" % (" ".join(cmd), result.returncode, result.stderr.strip()))
-    with open(out) as f:
-        j = json.load(f)
-    stats = {}
-    for v, s in j["variants"].items():
-        s["cache"] = {"records_created": s["records_created"]}
-        s["_cores"] = s["render_cpu_s"] / s["render_s"] if s["render_s"] > 0 else 0.0
-        stats[v] = s
-    return stats
-
-
-def interleaved(scene, configs, runs, extra=(), fatal=True, progress=None):
-    """configs: {name: [args]}. Returns {name: [stats of each run]}: run r renders every config once,
-    back to back, starting at config r mod n (A B C, B C A, C A B, ...), so that no config always
-    runs first or last in a round and runs of one round can be compared as a side-by-side pair.
-    progress: an optional label; each render is then logged to stderr."""
-    results = {name: [] for name in configs}
-    names = list(configs)
-    with tempfile.TemporaryDirectory() as tmp:
-        for run in range(runs):
-            for k in range(len(names)):
-                name = names[(run + k) % len(names)]
-                if progress:
-                    print("perf: %s run %d/%d %s" % (progress, run + 1, runs, name), file=sys.stderr, flush=True)
-                results[name].append(render(scene, list(configs[name]) + list(extra), tmp, fatal=fatal))
-    return results
-
-
-def round_ratios(results, numerator, denominator, key="render_s"):
-    """Per-round ratios numerator/denominator of `key` from interleaved(): each pair ran within one
-    round, seconds apart, so a machine whose speed drifts (a shared host) cancels out of the ratio."""
-    return [a[key] / b[key] for a, b in zip(results[numerator], results[denominator])]
-
-
-def median(values):
-    return statistics.median(values)
-
-
-def markdown_table(header, rows):
-    text = "| " + " | ".join(str(c) for c in header) + " |\n"
-    text += "|" + "---|" * len(header) + "\n"
-    for row in rows:
-        text += "| " + " | ".join(str(c) for c in row) + " |\n"
-    return text
-
-
-def write_csv(path, header, rows):
-    os.makedirs(os.path.dirname(path), exist_ok=True)
-    with open(path, "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(header)
-        w.writerows(rows)
-
-
-def write_table(path_base, header, rows, title, notes=()):
-    write_csv(path_base + ".csv", header, rows)
-    with open(path_base + ".md", "w") as f:
-        f.write("# %s\n\n%s\n\n" % (title, machine_header()))
-        for note in notes:
-            f.write(note + "\n\n")
-        f.write(markdown_table(header, rows))
-    print(open(path_base + ".md").read())
+def select_scenes(wanted, scenes=None):
+    """The entries of `scenes` (default SCENES) named in `wanted` (a comma-separated string or a
+    list; a name matches itself or its first word, "desk" for "desk (veach-bidir)"), in `scenes`'
+    order; all of them when `wanted` is empty. Exits on a name that matches none."""
+    scenes = SCENES if scenes is None else scenes
+    if isinstance(wanted, str):
+        wanted = wanted.split(",")
+    wanted = [w.strip() for w in wanted or [] if w.strip()]
+    if not wanted:
+        return dict(scenes)
+    match = lambda key, w: key == w or key.startswith(w + " ")
+    unknown = [w for w in wanted if not any(match(k, w) for k in scenes)]
+    if unknown:
+        sys.exit("perf: unknown scene %s (known: %s)" % (", ".join(unknown), ", ".join(scenes)))
+    return {k: v for k, v in scenes.items() if any(match(k, w) for w in wanted)}
 
 
 def asset_folders():
@@ -199,3 +190,212 @@ def scene_available(scene, name=None):
         print("perf: skipping %s: %s not found (meshes resolve beside the scene file, in ICRENDER_ASSETS "
               "and in ../shared/scenes)" % (name or scene, ", ".join(missing)), file=sys.stderr)
     return not missing
+
+
+# --- Rendering ---------------------------------------------------------------------------------
+
+class RenderError(RuntimeError):
+    pass
+
+
+def render(scene, args, out_dir, image="image.exr", stats="stats.json", fatal=True, label=None, wrapper=()):
+    """Runs `icrender render SCENE -o OUT_DIR/IMAGE --stats OUT_DIR/STATS --quiet ARGS` (scene
+    relative to the repository root) and returns its --stats JSON, plus "_wall_s" and "_cpu_s" (the
+    process's wall and CPU seconds, loading included), "_cores" (their ratio: the cores it actually
+    got) and "_image" (the image's path). label: logged to stderr first. wrapper: a command the
+    render runs under (e.g. perf record ... --). On failure: exits (fatal) or raises RenderError."""
+    require_binary()
+    stats_path = os.path.join(out_dir, stats)
+    image = os.path.join(out_dir, image)
+    cmd = list(wrapper) + [BIN, "render", os.path.join(ROOT, scene), "-o", image, "--stats", stats_path,
+                           "--quiet"] + list(args)
+    if label:
+        print("perf: %s" % label, file=sys.stderr, flush=True)
+    before, started = resource.getrusage(resource.RUSAGE_CHILDREN), time.monotonic()
+    result = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
+    wall = time.monotonic() - started
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    if result.returncode != 0:
+        message = "perf: %s failed (exit %d): %s" % (" ".join(cmd), result.returncode, result.stderr.strip())
+        if fatal:
+            sys.exit(message)
+        raise RenderError(message)
+    with open(stats_path) as f:
+        s = json.load(f)
+    # What the process got from the machine: CPU seconds (user + system) over its wall time, so
+    # "_cores" is how many cores it actually ran on, on average (loading included).
+    s["_wall_s"] = wall
+    s["_cpu_s"] = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    s["_cores"] = s["_cpu_s"] / wall if wall > 0 else 0.0
+    s["_image"] = image
+    return s
+
+
+def lockstep(scene, variants, threads, args, out_dir):
+    """Runs an animation with every variant frame by frame in one process (perf/lockstep.cpp):
+    frame f of each variant within a second of the others. Returns {variant: stats} shaped like
+    icrender's --stats (frames, records, records_lost, cache.records_created, mean_fps_2_to_f),
+    with "_cores" the render's CPU seconds over its wall seconds. Raises RenderError on failure."""
+    require_tool(LOCKSTEP)
+    out = os.path.join(out_dir, "lockstep.json")
+    cmd = [LOCKSTEP, os.path.join(ROOT, scene), "--json", out, "--threads", str(threads),
+           "--variants", ",".join(variants)] + list(args)
+    result = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
+    if result.returncode != 0:
+        raise RenderError("perf: %s failed (exit %d): %s" % (" ".join(cmd), result.returncode, result.stderr.strip()))
+    with open(out) as f:
+        j = json.load(f)
+    stats = {}
+    for v, s in j["variants"].items():
+        s["cache"] = {"records_created": s["records_created"]}
+        s["_cores"] = s["render_cpu_s"] / s["render_s"] if s["render_s"] > 0 else 0.0
+        stats[v] = s
+    return stats
+
+
+def interleaved(scene, configs, runs, extra=(), fatal=True, progress=None):
+    """configs: {name: [args]}. Returns {name: [stats of each run]}: run r renders every config once,
+    back to back, starting at config r mod n (A B C, B C A, C A B, ...), so that no config always
+    runs first or last in a round and runs of one round can be compared as a side-by-side pair.
+    progress: an optional label; each render is then logged to stderr."""
+    results = {name: [] for name in configs}
+    names = list(configs)
+    with tempfile.TemporaryDirectory() as tmp:
+        for run in range(runs):
+            for k in range(len(names)):
+                name = names[(run + k) % len(names)]
+                label = "%s run %d/%d %s" % (progress, run + 1, runs, name) if progress else None
+                results[name].append(render(scene, list(configs[name]) + list(extra), tmp, fatal=fatal, label=label))
+    return results
+
+
+def round_ratios(results, numerator, denominator, key="render_s"):
+    """Per-round ratios numerator/denominator of `key` from interleaved(): each pair ran within one
+    round, seconds apart, so a machine whose speed drifts (a shared host) cancels out of the ratio."""
+    return [a[key] / b[key] for a, b in zip(results[numerator], results[denominator])]
+
+
+# --- Images ------------------------------------------------------------------------------------
+
+def compare(a, b, minus_a=None, minus_b=None, shrink_b=1, mask=None, mask_max=None, clamp=1.0):
+    """Compares image files a and b with build/perf/icrender-compare (perf/imgcompare.cpp, the one
+    image comparison of perf/): the RMSE over pixels and channels, each value clamped to [0, clamp]
+    first. minus_a / minus_b: compare a - minus_a and/or b - minus_b instead (an image's indirect
+    part: the image minus a --gi none render); shrink_b: b first averaged over shrink_b x shrink_b
+    blocks (a reference at that multiple of the size); mask, mask_max: only the pixels whose largest
+    channel in image `mask` is at most mask_max. Returns {"rmse", "mean_a", "mean_b", "min_a",
+    "max_a", "min_b", "max_b", "pixels", "kept", "negative_a", "negative_b"} (over the compared
+    pixels; negative: pixels with a channel below -1e-4). Exits on failure."""
+    require_tool(COMPARE)
+    options = []
+    if clamp != 1.0:
+        options += ["--clamp", repr(float(clamp))]
+    if minus_a:
+        options += ["--minus-a", minus_a]
+    if minus_b:
+        options += ["--minus-b", minus_b]
+    if shrink_b != 1:
+        options += ["--shrink-b", str(shrink_b)]
+    if mask:
+        options += ["--mask", mask] + (["--mask-max", repr(float(mask_max))] if mask_max is not None else [])
+    cmd = [COMPARE, a, b] + options
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit("perf: %s failed (exit %d): %s" % (" ".join(cmd), r.returncode, r.stderr.strip()))
+    result = json.loads(r.stdout)
+    if options and "kept" not in result:  # a tool built before the options existed ignores them
+        sys.exit("perf: %s predates perf/imgcompare.cpp's options: rebuild it (cmake --build %s --target "
+                 "icrender-compare)" % (COMPARE, BUILD))
+    return result
+
+
+def image_stats(image, minus=None):
+    """Mean, min and max over the channels of image (minus image `minus`), its pixel count and the
+    pixels with a channel below -1e-4: {"mean", "min", "max", "pixels", "negative"}."""
+    c = compare(image, image, minus_a=minus)
+    return {"mean": c["mean_a"], "min": c["min_a"], "max": c["max_a"], "pixels": c["pixels"],
+            "negative": c["negative_a"]}
+
+
+# --- Statistics and machine facts --------------------------------------------------------------
+
+def median(values):
+    return statistics.median(values)
+
+
+def median_range(values, fmt="%.3f"):
+    """'median (min-max)' of values, each formatted with fmt; '-' when there are none."""
+    values = list(values)
+    if not values:
+        return "-"
+    return ("%s (%s-%s)" % (fmt, fmt, fmt)) % (median(values), min(values), max(values))
+
+
+def machine_header(quick=False):
+    """'CPU model, N cores, YYYY-MM-DD HH:MM', plus ' (quick run)' for a quick run."""
+    cpu = platform.processor() or "cpu"
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    cpu = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    return "%s, %d cores, %s%s" % (cpu, os.cpu_count(), datetime.datetime.now().strftime("%Y-%m-%d %H:%M"),
+                                   " (quick run)" if quick else "")
+
+
+def load_average():
+    """The 1/5/15-minute load averages as a string, e.g. '1.92 2.10 2.31'."""
+    try:
+        return "%.2f %.2f %.2f" % os.getloadavg()
+    except OSError:
+        return "n/a"
+
+
+class Clock:
+    """A measurement's start: the load average then (load_before) and the time; elapsed() since."""
+
+    def __init__(self):
+        self.load_before = load_average()
+        self.started = time.time()
+
+    def elapsed(self):
+        return time.time() - self.started
+
+
+# --- Output ------------------------------------------------------------------------------------
+
+def markdown_table(header, rows):
+    text = "| " + " | ".join(str(c) for c in header) + " |\n"
+    text += "|" + "---|" * len(header) + "\n"
+    for row in rows:
+        text += "| " + " | ".join(str(c) for c in row) + " |\n"
+    return text
+
+
+def write_csv(path, header, rows):
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(header)
+        w.writerows(rows)
+
+
+def write_text(path, text, echo=True):
+    """Writes a Markdown (or any text) output; echo: prints it too."""
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    with open(path, "w") as f:
+        f.write(text)
+    if echo:
+        print(text)
+
+
+def write_table(path_base, header, rows, title, notes=()):
+    """PATH_BASE.csv with the rows, and PATH_BASE.md: the title, machine header, notes and the table."""
+    write_csv(path_base + ".csv", header, rows)
+    text = "# %s\n\n%s\n\n" % (title, machine_header())
+    for note in notes:
+        text += note + "\n\n"
+    write_text(path_base + ".md", text + markdown_table(header, rows))

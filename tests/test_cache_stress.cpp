@@ -54,7 +54,7 @@ struct Outcome {
 // happens-before edges of its scheduler are invisible to TSan and would show as false races.
 // The caches themselves do not care which threads call them (LW's thread-local caches are
 // keyed by the calling thread).
-void hammer(IrradianceCache& cache, int threads, uint32_t per_thread, float accuracy, Outcome& out,
+void hammer(IrradianceCache& cache, int threads, uint32_t per_thread, Outcome& out,
             double soak_seconds) {
   const auto start = std::chrono::steady_clock::now();
   auto worker = [&](int t) {
@@ -94,7 +94,7 @@ void check_variant(CacheVariant variant, int threads, uint32_t per_thread, doubl
   config.max_bytes = size_t(2) << 30;
   auto cache = make_cache(variant, config);
   Outcome out;
-  hammer(*cache, threads, per_thread, config.accuracy, out, soak_seconds);
+  hammer(*cache, threads, per_thread, out, soak_seconds);
   cache->end_frame();
   const uint64_t inserted = out.inserted.load(std::memory_order_relaxed);  // relaxed: the workers have been joined
   SCOPED_TRACE(std::string(variant_name(variant)) + " at " + std::to_string(threads) + " threads, " +

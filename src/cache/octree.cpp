@@ -31,22 +31,10 @@ Octree::Octree(Vec3 lo, Vec3 hi, size_t max_bytes, float accuracy)
       accuracy_(accuracy) {
   root_center_ = (lo + hi) * 0.5f;
   root_half_ = 0.5f * max_component(hi - lo) * 1.01f + 1e-6f;
-  root_ = new_node(root_center_, root_half_);
-}
-
-uint32_t Octree::new_node(Vec3 center, float half) {
-  const uint32_t n = nodes_.allocate();
-  place_node(n, center, half);
-  return n;
-}
-
-void Octree::place_node(uint32_t n, Vec3 center, float half) {
-  // Plain stores: the node is private until a release CAS attaches it.
-  nodes_.block_of(n).cube[n % NodeBlock::kSize] = {center.x, center.y, center.z, half};
+  root_ = nodes_.allocate();
 }
 
 uint32_t Octree::insert(const Record& r, OctreeCounters& counters) {
-  const float influence = accuracy_ * r.radius;
   const uint32_t index = records_.allocate();
   RecordBlock& rb = records_.block_of(index);
   const size_t i = index % RecordBlock::kSize;
@@ -62,44 +50,46 @@ uint32_t Octree::insert(const Record& r, OctreeCounters& counters) {
   }
   rb.checksum[i] = record_checksum(r);
 
-  uint32_t node = root_;
-  uint32_t spare = UINT32_MAX;  // a node built for a lost CAS, reused at the next level
-  float half = root_half_;
-  Vec3 center = root_center_;
-  for (int depth = 0; depth < kMaxDepth && half * 0.5f >= influence; ++depth) {
-    const int octant = octant_of(r.position, center);
-    std::atomic<uint32_t>& slot = nodes_.block_of(node).child[node % NodeBlock::kSize][octant];
-    const Vec3 c_center = child_center(center, half, octant);
-    // acquire: pairs with the attaching CAS, so the child's centre and size are visible.
-    uint32_t child = slot.load(std::memory_order_acquire);
-    if (child == 0) {
-      uint32_t fresh;
-      if (spare != UINT32_MAX) {
-        fresh = spare;
-        place_node(fresh, c_center, half * 0.5f);  // a node built for a lost CAS one level up
-        spare = UINT32_MAX;
-      } else {
-        fresh = new_node(c_center, half * 0.5f);
-      }
-      uint32_t expected = 0;
-      // acq_rel: release publishes the fresh node's fields; acquire (also on failure) sees the winner's.
-      if (slot.compare_exchange_strong(expected, fresh + 1, std::memory_order_acq_rel, std::memory_order_acquire)) {
-        child = fresh + 1;
-      } else {
-        child = expected;  // descend into the winner's child: the record is not lost
-        spare = fresh;
-        ++counters.cas_races;
-      }
-    }
-    node = child - 1;
-    center = c_center;
-    half *= 0.5f;
-  }
-  append(node, index, r);
+  const float influence = accuracy_ * r.radius;
+  Insertion insertion{r, index, influence, r.position - Vec3(influence), r.position + Vec3(influence), counters};
+  insert_below(root_, root_center_, root_half_, 0, true, insertion);
   return index;
 }
 
-void Octree::append(uint32_t node, uint32_t record_index, const Record& r) {
+void Octree::insert_below(uint32_t node, Vec3 center, float half, int depth, bool home, Insertion& ins) {
+  if (depth >= kMaxDepth || half < ins.influence) {
+    append(node, ins, home);
+    return;
+  }
+  const int home_octant = home ? octant_of(ins.record.position, center) : -1;
+  for (int octant = 0; octant < 8; ++octant) {
+    // The same half-space rule as octant_of: a coordinate equal to the centre is low.
+    const bool overlaps = ((octant & 1) ? ins.hi.x > center.x : ins.lo.x <= center.x) &&
+                          ((octant & 2) ? ins.hi.y > center.y : ins.lo.y <= center.y) &&
+                          ((octant & 4) ? ins.hi.z > center.z : ins.lo.z <= center.z);
+    if (!overlaps) continue;
+    const uint32_t child = child_or_attach(node, octant, ins);
+    insert_below(child, child_center(center, half, octant), half * 0.5f, depth + 1, octant == home_octant, ins);
+  }
+}
+
+uint32_t Octree::child_or_attach(uint32_t node, int octant, Insertion& ins) {
+  std::atomic<uint32_t>& slot = nodes_.block_of(node).child[node % NodeBlock::kSize][octant];
+  // acquire: pairs with the attaching CAS, so whatever the winner wrote before it is visible.
+  const uint32_t child = slot.load(std::memory_order_acquire);
+  if (child != 0) return child - 1;
+  const uint32_t fresh = ins.spare != UINT32_MAX ? ins.spare : nodes_.allocate();
+  ins.spare = UINT32_MAX;
+  uint32_t expected = 0;
+  // acq_rel: release publishes the fresh (zeroed) node; acquire (also on failure) sees the winner's.
+  if (slot.compare_exchange_strong(expected, fresh + 1, std::memory_order_acq_rel, std::memory_order_acquire))
+    return fresh;
+  ins.spare = fresh;  // lost the race: descend into the winner's child, keep ours for later
+  ++ins.counters.cas_races;
+  return expected - 1;
+}
+
+void Octree::append(uint32_t node, const Insertion& ins, bool home) {
   NodeBlock& b = nodes_.block_of(node);
   const size_t i = node % NodeBlock::kSize;
   // relaxed: the slot only needs to be unique; readers tolerate reserved, unwritten slots.
@@ -125,13 +115,14 @@ void Octree::append(uint32_t node, uint32_t record_index, const Record& r) {
     }
   }
   NodeEntry& entry = chunk[offset];  // this thread's alone: its slot came from the fetch_add
-  entry.x = r.position.x;
-  entry.y = r.position.y;
-  entry.z = r.position.z;
-  entry.radius = r.radius;
+  entry.x = ins.record.position.x;
+  entry.y = ins.record.position.y;
+  entry.z = ins.record.position.z;
+  entry.radius = ins.record.radius;
+  entry.home = home ? 1 : 0;
   // release: publishes the entry's and the record's plain-stored fields to any reader that
   // acquires this id.
-  entry.id.store(record_index + 1, std::memory_order_release);
+  entry.id.store(ins.index + 1, std::memory_order_release);
 }
 
 bool Octree::interpolate(Vec3 x, Vec3 n, uint32_t level, Vec3& irradiance) const {
@@ -150,20 +141,25 @@ bool Octree::interpolate(Vec3 x, Vec3 n, uint32_t level, Vec3& irradiance) const
     const size_t i = id % RecordBlock::kSize;
     if (rb.level[i] != level) return;
     const Vec3 ni = rb.normal[i];
-    const float error = ward_error(x, n, xi, ni, radius);
-    if (error >= accuracy || record_in_front(x, n, xi, ni, radius)) return;
-    const float w = record_weight(error, accuracy);
-    if (!(w > 0)) return;
+    const float w = valid_weight(x, n, xi, ni, radius, accuracy);
+    if (w == 0) return;
     sum += extrapolate(x, n, xi, ni, rb.irradiance[i], rb.rot_grad[i], rb.trans_grad[i]) * w;
     weight_sum += w;
   };
-  walk([&](uint32_t node) { for_each_entry(node, consider); },
-       [&](uint32_t child) {
-         const NodeBlock::Cube& cube = node_cube(child);
-         const float reach = 2.0f * cube.half;  // the child's cube grown by its half size
-         return std::fabs(x.x - cube.cx) <= reach && std::fabs(x.y - cube.cy) <= reach &&
-                std::fabs(x.z - cube.cz) <= reach;
-       });
+  // One path: the nodes that contain x. Every record whose sphere reaches x is listed there.
+  uint32_t node = root_;
+  Vec3 center = root_center_;
+  float half = root_half_;
+  for (;;) {
+    for_each_entry(node, consider);
+    const int octant = octant_of(x, center);
+    // acquire: pairs with the attaching CAS, so the child's zeroed lists are visible.
+    const uint32_t child = nodes_.block_of(node).child[node % NodeBlock::kSize][octant].load(std::memory_order_acquire);
+    if (!child) break;
+    node = child - 1;
+    center = child_center(center, half, octant);
+    half *= 0.5f;
+  }
   if (!(weight_sum > 0)) return false;
   irradiance = vmax(sum / weight_sum, Vec3(0));
   return true;

@@ -8,7 +8,14 @@
  * while reading only that node's contiguous list. Both pools grow by installing a block with
  * one CAS in a fixed directory, so growing never moves anything a reader holds.
  *
- * Wait-free protocol (no loop retries, a bounded number of atomic steps per level):
+ * Placement (Ward's octree, stored the way pbrt stores it): a record whose influence sphere
+ * has radius r (= a * R_i) is listed in every node of one depth that its sphere's bounding
+ * box overlaps, the depth where a node's half size first falls below r (so 8 to 27 nodes). A
+ * lookup then needs only the one path of nodes that contain the point: every record whose
+ * sphere reaches the point is listed on that path exactly once. One of a record's entries, the
+ * one on the path of its own position, is its home: walks over all records use home entries.
+ *
+ * Wait-free protocol (no loop retries, a bounded number of atomic steps per node):
  *  - slot: fetch_add on a counter (XADD);
  *  - child attachment: CAS on the parent's child index; a loser descends into the winner's
  *    child and inserts there, so no computed record is ever lost;
@@ -18,9 +25,7 @@
  * The memory cap (max_bytes) bounds both directories; exceeding it throws CacheFull.
  *
  * The octree owns Ward's accuracy a: it decides both where a record goes and which records
- * a lookup accepts. A record with influence radius r (= a * R_i) goes into the deepest node containing its
- * position whose half size is at least r, so its sphere of influence lies inside the node's
- * cube grown by its half size; lookups visit only nodes whose grown cube contains the point.
+ * a lookup accepts.
  */
 #pragma once
 #include <atomic>
@@ -109,16 +114,13 @@ struct RecordBlock {
 struct NodeEntry {
   float x = 0, y = 0, z = 0, radius = 0;
   std::atomic<uint32_t> id{0};
+  uint32_t home = 0;  // 1 on the entry in the node that holds the record's own position
 };
 
 struct NodeBlock {
   static constexpr size_t kSize = 1024;
   static constexpr int kChunks = 24;          // chunk k holds kFirstChunk << k entries
   static constexpr uint32_t kFirstChunk = 4;
-  struct Cube {
-    float cx, cy, cz, half;  // one 16-byte load for the traversal's containment test
-  };
-  Cube cube[kSize];
   std::atomic<uint32_t> child[kSize][8];      // node index + 1; 0 = none
   std::atomic<uint32_t> count[kSize];         // record slots reserved in this node
   std::atomic<NodeEntry*> chunk[kSize][kChunks];
@@ -126,7 +128,7 @@ struct NodeBlock {
 };
 
 struct OctreeCounters {
-  uint64_t cas_races = 0;  // child attachments lost to another thread (record still inserted)
+  uint64_t cas_races = 0;  // child attachments lost to another thread (the record still goes in)
 };
 
 class Octree {
@@ -159,17 +161,27 @@ class Octree {
   float accuracy() const { return accuracy_; }
 
  private:
-  // Depth first over attached nodes: visit(node) for each, descending into a child only when
-  // enter(child) is true. The stack holds 7 siblings per level plus one: never full.
-  template <class Visit, class Enter>
-  void walk(Visit&& visit, Enter&& enter) const;
-  uint32_t new_node(Vec3 center, float half);
-  void place_node(uint32_t n, Vec3 center, float half);  // sets a node's cube, before it is attached
-  void append(uint32_t node, uint32_t record_index, const Record& record);
+  // One insert's state while it descends: the record, its sphere's bounding box, and a node
+  // built for a lost CAS, kept for the next attachment.
+  struct Insertion {
+    const Record& record;
+    uint32_t index;
+    float influence;
+    Vec3 lo, hi;
+    OctreeCounters& counters;
+    uint32_t spare = UINT32_MAX;
+  };
+  void insert_below(uint32_t node, Vec3 center, float half, int depth, bool home, Insertion& insertion);
+  // The child of `node` in `octant`, attached now (CAS) unless another thread did first.
+  uint32_t child_or_attach(uint32_t node, int octant, Insertion& insertion);
+  void append(uint32_t node, const Insertion& insertion, bool home);
+  // Depth first over attached nodes: visit(node) for each. The stack holds 7 siblings per
+  // level plus one: it never fills.
+  template <class Visit>
+  void walk(Visit&& visit) const;
   // f(entry, record index) for each published entry of the node.
   template <class F>
   void for_each_entry(uint32_t node, F&& f) const;
-  const NodeBlock::Cube& node_cube(uint32_t n) const { return nodes_.block_of(n).cube[n % NodeBlock::kSize]; }
 
   BlockPool<RecordBlock> records_;
   BlockPool<NodeBlock> nodes_;
@@ -209,8 +221,8 @@ void Octree::for_each_entry(uint32_t node, F&& f) const {
   }
 }
 
-template <class Visit, class Enter>
-void Octree::walk(Visit&& visit, Enter&& enter) const {
+template <class Visit>
+void Octree::walk(Visit&& visit) const {
   uint32_t stack[8 * (kMaxDepth + 1)];
   int top = 0;
   stack[top++] = root_;
@@ -221,15 +233,18 @@ void Octree::walk(Visit&& visit, Enter&& enter) const {
     for (int c = 0; c < 8; ++c) {
       // acquire: pairs with the attaching CAS, so the child's centre and size are visible.
       const uint32_t child = b.child[node % NodeBlock::kSize][c].load(std::memory_order_acquire);
-      if (child && enter(child - 1)) stack[top++] = child - 1;
+      if (child) stack[top++] = child - 1;
     }
   }
 }
 
 template <class F>
 void Octree::for_each_record(F&& f) const {
-  walk([&](uint32_t node) { for_each_entry(node, [&f](const NodeEntry&, uint32_t id) { f(id); }); },
-       [](uint32_t) { return true; });
+  walk([&](uint32_t node) {
+    for_each_entry(node, [&f](const NodeEntry& entry, uint32_t id) {
+      if (entry.home) f(id);
+    });
+  });
 }
 
 }  // namespace icr

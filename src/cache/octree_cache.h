@@ -28,11 +28,11 @@ class OctreeCache final : public IrradianceCache {
       : variant_(variant), tree_(c.lo, c.hi, c.max_bytes, c.accuracy) {}
   CacheVariant variant() const override { return variant_; }
   bool lookup(Vec3 x, Vec3 n, uint32_t level, Vec3& e) override {
-    const auto guard = access_.guard();
+    [[maybe_unused]] const auto guard = access_.guard();  // held for the call: a no-op, or the lock
     return tree_.interpolate(x, n, level, e);
   }
   void insert(const Record& r) override {
-    const auto guard = access_.guard();
+    [[maybe_unused]] const auto guard = access_.guard();  // held for the call: a no-op, or the lock
     tree_.insert(r, access_.counters());
   }
   const Octree& global() const override { return tree_; }

@@ -29,6 +29,15 @@ inline float record_weight(float error, float accuracy) {
   return error < accuracy ? 1.0f / std::max(error, 1e-6f) - 1.0f / accuracy : 0.0f;
 }
 
+// Record (x_i, n_i, R_i)'s weight at (x, n): 0 where it is not valid (beyond a * R_i, its
+// normal too different, or in front of x). The one rule every lookup applies.
+inline float valid_weight(Vec3 x, Vec3 n, Vec3 xi, Vec3 ni, float radius, float accuracy) {
+  const float error = ward_error(x, n, xi, ni, radius);
+  if (error >= accuracy || record_in_front(x, n, xi, ni, radius)) return 0;
+  const float w = record_weight(error, accuracy);
+  return w > 0 ? w : 0;
+}
+
 // E_i + (n_i x n) . grad_r + (x - x_i) . grad_t, per channel.
 inline Vec3 extrapolate(Vec3 x, Vec3 n, Vec3 xi, Vec3 ni, Vec3 irradiance, const Vec3 rot[3], const Vec3 trans[3]) {
   const Vec3 rotation = cross(ni, n);

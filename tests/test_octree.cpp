@@ -1,0 +1,92 @@
+/*
+ * test_octree.cpp: the octree finds exactly the records a brute-force scan finds. Random
+ * records of widely varying radii (so they land at many depths, many listed in several
+ * nodes) go into one Octree; at random points, Octree::interpolate must agree with a scan
+ * over every record that applies the same validity rule (valid_weight): the same hit or miss,
+ * and the same weighted average up to float summation order. A walk over all records must
+ * see each record exactly once (its home entry), however many nodes list it.
+ */
+#include <cmath>
+#include <set>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "cache/octree.h"
+#include "core/rng.h"
+
+namespace icr {
+namespace {
+
+Record random_record(Rng& rng, uint32_t level) {
+  Record r;
+  r.position = Vec3(rng.uniform(), rng.uniform(), rng.uniform());
+  r.normal = normalize(Vec3(rng.uniform() - 0.5f, 1.0f, rng.uniform() - 0.5f));
+  r.irradiance = Vec3(rng.uniform(), rng.uniform(), rng.uniform()) * 4.0f;
+  r.radius = 0.002f + 0.3f * std::pow(rng.uniform(), 3.0f);  // mostly small, some large
+  for (int c = 0; c < 3; ++c) {
+    r.rot_grad[c] = Vec3(rng.uniform() - 0.5f, rng.uniform() - 0.5f, rng.uniform() - 0.5f);
+    r.trans_grad[c] = Vec3(rng.uniform() - 0.5f, rng.uniform() - 0.5f, rng.uniform() - 0.5f);
+  }
+  r.level = level;
+  return r;
+}
+
+// The same estimate as Octree::interpolate, over every record.
+bool brute_force(const std::vector<Record>& records, Vec3 x, Vec3 n, uint32_t level, float accuracy, Vec3& e) {
+  Vec3 sum(0);
+  float weight_sum = 0;
+  for (const Record& r : records) {
+    if (r.level != level) continue;
+    const float w = valid_weight(x, n, r.position, r.normal, r.radius, accuracy);
+    if (w == 0) continue;
+    sum += extrapolate(x, n, r.position, r.normal, r.irradiance, r.rot_grad, r.trans_grad) * w;
+    weight_sum += w;
+  }
+  if (!(weight_sum > 0)) return false;
+  e = vmax(sum / weight_sum, Vec3(0));
+  return true;
+}
+
+TEST(Octree, LookupsFindWhatABruteForceScanFinds) {
+  const float accuracy = 0.3f;
+  Octree tree(Vec3(0), Vec3(1), size_t(256) << 20, accuracy);
+  OctreeCounters counters;
+  Rng rng(11, 5);
+  std::vector<Record> records;
+  for (int i = 0; i < 4000; ++i) {
+    records.push_back(random_record(rng, uint32_t(i % 2)));
+    tree.insert(records.back(), counters);
+  }
+  int hits = 0;
+  for (int q = 0; q < 20000; ++q) {
+    // Points near records (so that most queries hit) and anywhere (including outside the box).
+    const Record& near = records[size_t(rng.uniform() * float(records.size())) % records.size()];
+    const Vec3 jitter = Vec3(rng.uniform() - 0.5f, rng.uniform() - 0.5f, rng.uniform() - 0.5f);
+    const Vec3 x = q % 3 == 0 ? jitter * 1.2f + Vec3(0.5f) : near.position + jitter * (near.radius * 0.3f);
+    const Vec3 n = q % 5 == 0 ? normalize(Vec3(rng.uniform(), rng.uniform(), rng.uniform()) + Vec3(0.01f)) : near.normal;
+    const uint32_t level = q % 7 == 0 ? 1 - near.level : near.level;
+    Vec3 expected, found;
+    const bool expect_hit = brute_force(records, x, n, level, accuracy, expected);
+    ASSERT_EQ(tree.interpolate(x, n, level, found), expect_hit) << "query " << q;
+    if (!expect_hit) continue;
+    ++hits;
+    for (int c = 0; c < 3; ++c) ASSERT_NEAR(found[c], expected[c], 1e-4f * (1 + std::fabs(expected[c]))) << "query " << q;
+  }
+  EXPECT_GT(hits, 5000) << "the queries should mostly hit";
+}
+
+TEST(Octree, AWalkSeesEveryRecordOnce) {
+  Octree tree(Vec3(0), Vec3(1), size_t(64) << 20, 0.25f);
+  OctreeCounters counters;
+  Rng rng(3, 9);
+  for (int i = 0; i < 3000; ++i) tree.insert(random_record(rng, 0), counters);
+  std::multiset<uint32_t> seen;
+  tree.for_each_record([&](uint32_t id) { seen.insert(id); });
+  ASSERT_EQ(seen.size(), 3000u);
+  for (uint32_t id = 0; id < 3000; ++id) EXPECT_EQ(seen.count(id), 1u) << "record " << id;
+  EXPECT_EQ(tree.records_reachable(), tree.records_reserved());
+}
+
+}  // namespace
+}  // namespace icr
