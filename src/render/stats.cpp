@@ -52,7 +52,9 @@ nlohmann::json stats_to_json(const RenderStats& s) {
                 {"interpolated", s.totals.interpolated},
                 {"hemisphere_rays", r[int(RayKind::hemisphere)]},
                 {"record_s", s.totals.record_seconds},
-                {"interpolate_s", s.totals.interpolate_seconds}};
+                {"interpolate_s", s.totals.interpolate_seconds},
+                // The lookups' share of the render's CPU seconds (interpolate_s is itself CPU time).
+                {"lookup_share_of_render_cpu", s.render_cpu_s > 0 ? s.totals.interpolate_seconds / s.render_cpu_s : 0.0}};
   if (s.has_cache) {
     if (s.variant == "lck") j["lock_wait_s"] = s.cache.lock_wait_s;
     if (s.variant == "lw") {
