@@ -31,8 +31,11 @@ Vec3 uniform_cone(float u, float v, float cos_max) {
 }
 
 void stratum_2d(int i, int n, uint32_t scramble, int& sx, int& sy) {
-  // A bijective scramble of [0, n*n): xor-free affine permutation with an odd multiplier
-  // coprime to n*n is not guaranteed, so permute rows and columns independently instead.
+  // A bijective scramble of [0, n*n): an affine permutation with an odd multiplier is not one
+  // unless the multiplier is coprime to n*n, so use cyclic shifts instead: rows by one per-pixel
+  // shift, columns by another plus the row index (a Latin-square offset). The n samples of one
+  // row (i / n) share a stratum row, distinct per row, and cover its columns once each, so every
+  // stratum comes exactly once.
   const int row = i / n, col = i % n;
   const uint32_t shift_x = hash_u32(scramble) % uint32_t(n);
   const uint32_t shift_y = hash_u32(scramble ^ 0x5bd1e995u) % uint32_t(n);

@@ -13,7 +13,8 @@ namespace icr {
 
 CameraDesc camera_for_frame(const SceneDesc& desc, int frame, int frames, bool orbit);
 
-// "out.png" with frame 3 of many -> "out_0003.png"; a single frame keeps the name.
+// Frames are numbered from 1: "out.png" with frame index 2 (0-based) of many -> "out_0003.png";
+// a single frame keeps the name.
 std::filesystem::path frame_path(const std::filesystem::path& output, int frame, int frames);
 
 }  // namespace icr

@@ -25,7 +25,8 @@ class Camera {
   Vec3 eye() const { return eye_; }
   int width() const { return width_; }
   int height() const { return height_; }
-  // World-space size of one pixel's footprint at distance `dist` along the view axis.
+  // World-space size of one pixel's footprint at the depth of `point` along the view axis:
+  // 2 depth tan(fov / 2) / height.
   float pixel_footprint(Vec3 point) const;
 
  private:

@@ -1,6 +1,7 @@
 /*
  * texture.h: an RGB texture held in linear floats, read once with OpenImageIO.
- * 8-bit images (JPG, PNG) are sRGB-decoded on load; float images are taken as linear.
+ * 8- and 16-bit integer images (JPG, PNG, TIFF) are sRGB-decoded on load; float images are
+ * taken as linear. Negative channels load as 0, and a texel with a non-finite channel as black.
  * Lookups are bilinear with repeat wrapping; v = 0 is the bottom row (OBJ convention).
  * Besides the full image it keeps a box-filtered copy of at most kCoarseSide texels a side for
  * secondary rays: a record averages hundreds of hemisphere hits, so texel detail there is
