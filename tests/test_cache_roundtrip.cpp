@@ -3,9 +3,10 @@
  * icrender command line run in-process (icr::cli::run_command_line).
  *
  * Why these invariants are exact. Camera samples are keyed by (pixel, sample, seed) and not by
- * frame, so a second frame of the same camera shades exactly the points the first did. Each
- * of them either found a valid record in frame 1, which is still there, or created one at that
- * point, which is valid at its own position (error 0). So a frame over the cache of a complete
+ * frame, so a second frame of the same camera shades exactly the points the first did. With one
+ * bounce (the default) records exist only at those points, and each of them either found a
+ * valid record in frame 1, which is still there, or created one there, which is valid at its
+ * own position (error 0). So a frame over the cache of a complete
  * frame of the same camera creates no record. The image of that second frame is not frame 1's
  * (frame 1 shaded early pixels from fewer records, and a fresh record's own irradiance where it
  * created one) but it is a deterministic function of the record set: with one thread the order
@@ -21,6 +22,7 @@
  * Frame 1's image differs from frame 2's, which is why frame 2, not frame 1, is the reference.
  * (Mixing the settings would not be exact: an overture over the cache of a run without one
  * looks up at pixel centres that no camera sample hit, and may create records there.)
+ * Also: a cache file made for another scene (a moved mesh) is refused, naming the file.
  */
 #include <gtest/gtest.h>
 
@@ -108,19 +110,20 @@ TEST(CacheRoundTrip, LoadedCacheRendersLikeTheSecondFrameWithTheOverture) { chec
 TEST(CacheRoundTrip, ACacheFromAnotherSceneIsRefused) {
   test::TempDir dir;
   const auto d = dir.path();
-  ASSERT_EQ(icrender({"--no-overture", "-o", (d / "x.exr").string(), "--cache-out", (d / "x.icr").string()}), 0);
+  ASSERT_EQ(icrender({"--no-overture", "--rays-per-record", "16", "-o", (d / "x.exr").string(), "--cache-out",
+                      (d / "x.icr").string()}),
+            0);
   // Another scene: the Cornell box moved by a transform, so its fingerprint differs.
   const auto scene = dir.write("moved.json", R"({
     "camera": {"eye": [278, 273, -800], "look_at": [278, 273, 0], "up": [0, 1, 0], "fov": 39.3, "width": 96, "height": 64},
     "meshes": [{"file": ")" + (test::source_dir() / "data" / "cornell" / "cornell.obj").string() +
                                                 R"(", "transform": {"translate": [1, 0, 0]}}]
   })");
-  std::vector<std::string> all = {"icrender", "render", scene.string(), "--quiet", "--cache-in", (d / "x.icr").string(),
-                                  "-o", (d / "y.exr").string()};
-  std::vector<char*> argv;
-  for (std::string& arg : all) argv.push_back(arg.data());
-  argv.push_back(nullptr);
-  EXPECT_NE(cli::run_command_line(int(all.size()), argv.data()), 0);
+  // Through the executable, to read the message.
+  const auto result = test::run_cli("render " + scene.string() + " --quiet --cache-in " + (d / "x.icr").string() +
+                                    " -o " + (d / "y.exr").string());
+  EXPECT_EQ(result.exit_code, 1) << result.output;
+  EXPECT_NE(result.output.find("x.icr: the cache was computed for another scene"), std::string::npos) << result.output;
   EXPECT_FALSE(std::filesystem::exists(d / "y.exr"));
 }
 
