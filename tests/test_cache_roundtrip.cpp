@@ -11,8 +11,9 @@
  * (frame 1 shaded early pixels from fewer records, and a fresh record's own irradiance where it
  * created one) but it is a deterministic function of the record set: with one thread the order
  * of work is fixed, and the octree a lookup walks depends only on the records' positions and
- * radii (node placement) and, within a node, on the order of its entries, which saving (node by
- * node, entries in order) and loading preserve. The file holds the records' floats bit for bit.
+ * radii (node placement) and, within a node, on the order of its entries, which saving (records
+ * in creation order) and loading (inserting in file order) preserve. The file holds the
+ * records' floats bit for bit.
  * Hence, at 96 x 64, 1 spp, 1 thread, with the overture off and (separately) on:
  *  1. `--frames 2 --cache-out A`: frame 2 creates 0 records (the overture's pixel centres,
  *     like the camera samples, are the same points in both frames);

@@ -3,6 +3,7 @@
  */
 #include "cache/cache_file.h"
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <vector>
@@ -54,8 +55,13 @@ void save_cache(const std::filesystem::path& path, const Octree& records, uint64
   put(out, fingerprint);
   const size_t count_at = out.size();
   put(out, uint64_t(0));
+  // In creation order (index order): loading then inserts them in that order, so every node
+  // lists its entries as the saved cache did and lookups sum in the same order.
+  std::vector<uint32_t> ids;
+  records.for_each_record([&](uint32_t id) { ids.push_back(id); });
+  std::sort(ids.begin(), ids.end());
   uint64_t count = 0;
-  records.for_each_record([&](uint32_t id) {
+  for (const uint32_t id : ids) {
     const Record r = records.record(id);
     put_vec(out, r.position);
     put_vec(out, r.normal);
@@ -65,7 +71,7 @@ void save_cache(const std::filesystem::path& path, const Octree& records, uint64
     for (int c = 0; c < 3; ++c) put_vec(out, r.trans_grad[c]);
     put(out, r.level);
     ++count;
-  });
+  }
   std::memcpy(out.data() + count_at, &count, sizeof count);
   put(out, fnv1a(out.data(), out.size()));
 
