@@ -171,10 +171,9 @@ void precheck_obj(const std::filesystem::path& file, const std::string& obj) {
   if (faces == 0) fail(obj + ": empty mesh: the file has no faces");
 }
 
-}  // namespace
-
-void append_obj(Scene& scene, const MeshDesc& mesh) {
-  const std::string obj = mesh.path.string();
+// tinyobjloader's reading of the OBJ after our pre-pass; malformed input and the warnings that
+// mean broken input are errors.
+tinyobj::ObjReader read_obj(const MeshDesc& mesh, const std::string& obj) {
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
   config.vertex_color = false;
@@ -193,19 +192,38 @@ void append_obj(Scene& scene, const MeshDesc& mesh) {
     for (auto& c : err) if (c == '\n') c = ' ';
     fail(obj + ": " + err);
   }
-  const auto& attrib = reader.GetAttrib();
-  const auto& shapes = reader.GetShapes();
-  const auto& obj_materials = reader.GetMaterials();
+  const auto& vertices = reader.GetAttrib().vertices;
+  for (size_t v = 0; v < vertices.size() / 3; ++v)
+    if (!finite3(&vertices[3 * v])) fail(obj + ": vertex " + std::to_string(v + 1) + " has a non-finite coordinate");
+  return reader;
+}
 
-  const size_t vertex_count = attrib.vertices.size() / 3;
-  for (size_t v = 0; v < vertex_count; ++v)
-    if (!finite3(&attrib.vertices[3 * v])) fail(obj + ": vertex " + std::to_string(v + 1) + " has a non-finite coordinate");
+// Where one OBJ's materials start in Scene::materials, and the fallback for faces without one.
+struct MaterialRange {
+  uint32_t base = 0;
+  size_t count = 0;
+  uint32_t fallback = 0;
+  uint32_t of(int obj_material) const {
+    return obj_material >= 0 && size_t(obj_material) < count ? base + uint32_t(obj_material) : fallback;
+  }
+};
 
-  // Materials: MTL entries first, then one fallback for faces that name none.
-  const uint32_t material_base = uint32_t(scene.materials.size());
+// A material's map_Kd, resolved against the OBJ's folder and read once per OBJ; -1 without one.
+int kd_texture(Scene& scene, std::map<std::string, int>& cache, const MeshDesc& mesh, const tinyobj::material_t& m,
+               const std::string& obj) {
+  if (m.diffuse_texname.empty()) return -1;
+  return load_texture_once(scene, cache, mesh.path.parent_path() / m.diffuse_texname, obj + ": material '" + m.name + "'");
+}
+
+// The MTL's materials (Kd, Ke and texture; unsupported terms noted), then one fallback material.
+MaterialRange append_materials(Scene& scene, const MeshDesc& mesh, const std::vector<tinyobj::material_t>& materials,
+                               const std::string& obj) {
+  MaterialRange range;
+  range.base = uint32_t(scene.materials.size());
+  range.count = materials.size();
   std::set<std::string> unsupported;
   std::map<std::string, int> texture_cache;
-  for (const auto& m : obj_materials) {
+  for (const auto& m : materials) {
     Material mat;
     mat.name = m.name;
     mat.kd = {m.diffuse[0], m.diffuse[1], m.diffuse[2]};
@@ -214,84 +232,118 @@ void append_obj(Scene& scene, const MeshDesc& mesh) {
         mat.ke.x < 0 || mat.ke.y < 0 || mat.ke.z < 0)
       fail(obj + ": material '" + m.name + "' has a negative or non-finite Kd or Ke");
     mat.kd = vmin(mat.kd, Vec3(0.999f));  // energy conservation for the light transport
-    if (!m.diffuse_texname.empty())
-      mat.kd_texture = load_texture_once(scene, texture_cache, mesh.path.parent_path() / m.diffuse_texname,
-                                         obj + ": material '" + m.name + "'");
+    mat.kd_texture = kd_texture(scene, texture_cache, mesh, m, obj);
     note_unsupported(m, unsupported);
     scene.materials.push_back(mat);
   }
-  scene.mesh_material_count += obj_materials.size();
+  scene.mesh_material_count += materials.size();
   Material fallback;
   fallback.name = "default";
   fallback.kd = mesh.default_kd.value_or(Vec3(0.5f));
   scene.materials.push_back(fallback);
-  const uint32_t fallback_id = uint32_t(scene.materials.size() - 1);
+  range.fallback = uint32_t(scene.materials.size() - 1);
   for (const auto& term : unsupported) scene.report.unsupported.push_back(term + " (" + mesh.path.filename().string() + ")");
+  return range;
+}
 
-  // Positions are shared per OBJ vertex; normals and uvs are per corner.
+// Positions are shared per OBJ vertex, transformed; returns the index of the first.
+uint32_t append_positions(Scene& scene, const MeshDesc& mesh, const tinyobj::attrib_t& attrib, const std::string& obj) {
   const uint32_t vertex_base = uint32_t(scene.positions.size());
-  for (size_t v = 0; v < vertex_count; ++v) {
+  for (size_t v = 0; v < attrib.vertices.size() / 3; ++v) {
     const Vec3 p = mesh.transform.apply_point({attrib.vertices[3 * v], attrib.vertices[3 * v + 1], attrib.vertices[3 * v + 2]});
     if (!is_finite(p) || std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)}) > 1e30f)
       fail(obj + ": vertex " + std::to_string(v + 1) + " is out of range after the mesh transform");
     scene.positions.push_back(p);
   }
+  return vertex_base;
+}
+
+// One triangle's corners as the OBJ gives them: vertex, normal (transformed; zero where the OBJ
+// has none) and texture coordinates.
+struct Corners {
+  uint32_t vertex[3];
+  Vec3 normal[3];
+  float uv[6] = {0, 0, 0, 0, 0, 0};
+  bool has_uv = true;
+};
+
+Corners read_corners(const tinyobj::shape_t& shape, size_t f, const tinyobj::attrib_t& attrib, const MeshDesc& mesh,
+                     uint32_t vertex_base, const std::string& obj) {
+  const size_t vertex_count = attrib.vertices.size() / 3;
+  Corners k;
+  for (int c = 0; c < 3; ++c) {
+    const tinyobj::index_t& ix = shape.mesh.indices[3 * f + size_t(c)];
+    if (ix.vertex_index < 0 || size_t(ix.vertex_index) >= vertex_count)
+      fail(obj + ": shape '" + shape.name + "' face " + std::to_string(f + 1) + " references vertex " +
+           std::to_string(ix.vertex_index + 1) + " of " + std::to_string(vertex_count));
+    k.vertex[c] = vertex_base + uint32_t(ix.vertex_index);
+    if (ix.normal_index >= 0 && size_t(ix.normal_index) < attrib.normals.size() / 3 &&
+        finite3(&attrib.normals[3 * size_t(ix.normal_index)])) {
+      const float* n = &attrib.normals[3 * size_t(ix.normal_index)];
+      const Vec3 nn(n[0], n[1], n[2]);
+      k.normal[c] = length(nn) > 0 ? mesh.transform.apply_normal(normalize(nn)) : Vec3(0);
+    }
+    if (ix.texcoord_index >= 0 && size_t(ix.texcoord_index) < attrib.texcoords.size() / 2) {
+      k.uv[2 * c] = attrib.texcoords[2 * size_t(ix.texcoord_index)];
+      k.uv[2 * c + 1] = attrib.texcoords[2 * size_t(ix.texcoord_index) + 1];
+      if (!std::isfinite(k.uv[2 * c]) || !std::isfinite(k.uv[2 * c + 1])) k.has_uv = false;
+    } else {
+      k.has_uv = false;
+    }
+  }
+  return k;
+}
+
+// Degenerate: no area, or so thin that its normal is not representable.
+bool degenerate(Vec3 a, Vec3 b, Vec3 c) {
+  const Vec3 n = cross(b - a, c - a);
+  return !(length(n) > 1e-12f * std::max(1.0f, dot(b - a, b - a) + dot(c - a, c - a))) || !is_finite(normalize(n));
+}
+
+// Appends one triangle (skipping and counting it when degenerate).
+void append_triangle(Scene& scene, const Corners& k, uint32_t material) {
+  const Vec3 a = scene.positions[k.vertex[0]], b = scene.positions[k.vertex[1]], c = scene.positions[k.vertex[2]];
+  if (degenerate(a, b, c)) {
+    ++scene.report.degenerate_skipped;
+    return;
+  }
+  for (int i = 0; i < 3; ++i) {
+    scene.indices.push_back(k.vertex[i]);
+    const bool usable = length(k.normal[i]) > 0.5f && is_finite(k.normal[i]);
+    scene.corner_normals.push_back(usable ? k.normal[i] : Vec3(0));
+  }
+  scene.corner_uv.insert(scene.corner_uv.end(), k.uv, k.uv + 6);
+  scene.tri_has_uv.push_back(k.has_uv ? 1 : 0);
+  scene.tri_material.push_back(material);
+  scene.bounds.extend(a);
+  scene.bounds.extend(b);
+  scene.bounds.extend(c);
+}
+
+// Every shape's triangles; a mesh left without a usable triangle is an error.
+void append_faces(Scene& scene, const MeshDesc& mesh, const tinyobj::ObjReader& reader, uint32_t vertex_base,
+                  const MaterialRange& materials, const std::string& obj) {
   const size_t triangles_before = scene.triangle_count(), skipped_before = scene.report.degenerate_skipped;
-  for (const auto& shape : shapes) {
-    const auto& idx = shape.mesh.indices;
+  for (const auto& shape : reader.GetShapes()) {
     for (size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {
       if (shape.mesh.num_face_vertices[f] != 3) fail(obj + ": shape '" + shape.name + "' has a face that is not a triangle");
-      uint32_t corner_vertex[3];
-      Vec3 corner_normal[3];
-      float uv[6] = {0, 0, 0, 0, 0, 0};
-      bool has_uv = true;
-      for (int c = 0; c < 3; ++c) {
-        const tinyobj::index_t& ix = idx[3 * f + size_t(c)];
-        if (ix.vertex_index < 0 || size_t(ix.vertex_index) >= vertex_count)
-          fail(obj + ": shape '" + shape.name + "' face " + std::to_string(f + 1) + " references vertex " +
-               std::to_string(ix.vertex_index + 1) + " of " + std::to_string(vertex_count));
-        corner_vertex[c] = vertex_base + uint32_t(ix.vertex_index);
-        if (ix.normal_index >= 0 && size_t(ix.normal_index) < attrib.normals.size() / 3 &&
-            finite3(&attrib.normals[3 * size_t(ix.normal_index)])) {
-          const float* n = &attrib.normals[3 * size_t(ix.normal_index)];
-          const Vec3 nn(n[0], n[1], n[2]);
-          corner_normal[c] = length(nn) > 0 ? mesh.transform.apply_normal(normalize(nn)) : Vec3(0);
-        }
-        if (ix.texcoord_index >= 0 && size_t(ix.texcoord_index) < attrib.texcoords.size() / 2) {
-          uv[2 * c] = attrib.texcoords[2 * size_t(ix.texcoord_index)];
-          uv[2 * c + 1] = attrib.texcoords[2 * size_t(ix.texcoord_index) + 1];
-          if (!std::isfinite(uv[2 * c]) || !std::isfinite(uv[2 * c + 1])) has_uv = false;
-        } else {
-          has_uv = false;
-        }
-      }
-      const Vec3 a = scene.positions[corner_vertex[0]], b = scene.positions[corner_vertex[1]],
-                 c = scene.positions[corner_vertex[2]];
-      const Vec3 n = cross(b - a, c - a);
-      const float area2 = length(n);
-      // Degenerate: no area, or so thin that its normal is not representable.
-      if (!(area2 > 1e-12f * std::max(1.0f, dot(b - a, b - a) + dot(c - a, c - a))) || !is_finite(normalize(n))) {
-        ++scene.report.degenerate_skipped;
-        continue;
-      }
-      for (int k = 0; k < 3; ++k) {
-        scene.indices.push_back(corner_vertex[k]);
-        const bool usable = length(corner_normal[k]) > 0.5f && is_finite(corner_normal[k]);
-        scene.corner_normals.push_back(usable ? corner_normal[k] : Vec3(0));
-      }
-      scene.corner_uv.insert(scene.corner_uv.end(), uv, uv + 6);
-      scene.tri_has_uv.push_back(has_uv ? 1 : 0);
-      const int mid = shape.mesh.material_ids.empty() ? -1 : shape.mesh.material_ids[f];
-      scene.tri_material.push_back(mid >= 0 && size_t(mid) < obj_materials.size() ? material_base + uint32_t(mid)
-                                                                                   : fallback_id);
-      scene.bounds.extend(a);
-      scene.bounds.extend(b);
-      scene.bounds.extend(c);
+      const Corners corners = read_corners(shape, f, reader.GetAttrib(), mesh, vertex_base, obj);
+      append_triangle(scene, corners, materials.of(shape.mesh.material_ids.empty() ? -1 : shape.mesh.material_ids[f]));
     }
   }
   if (scene.triangle_count() == triangles_before)
     fail(obj + ": empty mesh: no usable triangles (" +
          std::to_string(scene.report.degenerate_skipped - skipped_before) + " degenerate ones skipped)");
+}
+
+}  // namespace
+
+void append_obj(Scene& scene, const MeshDesc& mesh) {
+  const std::string obj = mesh.path.string();
+  const tinyobj::ObjReader reader = read_obj(mesh, obj);
+  const MaterialRange materials = append_materials(scene, mesh, reader.GetMaterials(), obj);
+  const uint32_t vertex_base = append_positions(scene, mesh, reader.GetAttrib(), obj);
+  append_faces(scene, mesh, reader, vertex_base, materials, obj);
 }
 
 }  // namespace icr
