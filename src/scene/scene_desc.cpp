@@ -1,46 +1,109 @@
 /*
  * scene_desc.cpp: see scene_desc.h. A small strict reader over nlohmann::json names every
- * missing, mistyped or unknown field with its path, e.g. "cornell.json: camera.fov: ...".
+ * missing, mistyped or unknown field with its path and, where the file holds it, its line and
+ * column: "cornell.json: line 3, column 5: camera: unknown field "lookat" (did you mean
+ * "look_at"?)". All messages leave through parse_scene_desc, which adds the file and the place.
  */
 #include "scene/scene_desc.h"
 
+#include <algorithm>
+#include <cctype>
 #include <fstream>
 #include <set>
+#include <stdexcept>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
-#include "scene/assets.h"
 #include "core/error.h"
+#include "core/format.h"
+#include "scene/assets.h"
 
 namespace icr {
 namespace {
-using nlohmann::json;
+// Ordered: objects keep the file's order of fields, so the first unknown field is the first written.
+using json = nlohmann::ordered_json;
 
 constexpr int kMaxImageSide = 16384;
 
-// Reads the fields of one JSON object; finish() rejects any field nobody asked for.
-// `where` is the field path of the object ("camera", "meshes[0]"); empty for the top level.
+// A problem with the field at path `at` (which the message need not start with: "camera:
+// unknown field "lookat"" is at camera.lookat); parse_scene_desc gives its line and column.
+// `occurrence` 1 is the second place the path is written (for duplicate fields).
+struct FieldError : InputError {
+  FieldError(const std::string& message, std::string at_, int occurrence_ = 0)
+      : InputError(one_line(message)), at(std::move(at_)), occurrence(occurrence_) {}
+  std::string at;
+  int occurrence;
+};
+[[noreturn]] void fail_at(const std::string& at, const std::string& message) { throw FieldError(message, at); }
+
+// Edit distance with adjacent transpositions (optimal string alignment), case-insensitive.
+size_t edit_distance(const std::string& a, const std::string& b) {
+  auto lower = [](char c) { return char(std::tolower(static_cast<unsigned char>(c))); };
+  std::vector<std::vector<size_t>> d(a.size() + 1, std::vector<size_t>(b.size() + 1));
+  for (size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (size_t i = 1; i <= a.size(); ++i)
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const bool same = lower(a[i - 1]) == lower(b[j - 1]);
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (same ? 0 : 1)});
+      if (i > 1 && j > 1 && lower(a[i - 1]) == lower(b[j - 2]) && lower(a[i - 2]) == lower(b[j - 1]))
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  return d[a.size()][b.size()];
+}
+
+// The field of `fields` that `key` most probably misspells, or empty: the nearest by edit
+// distance within about a third of the longer name ("lookat", "radiace", "mesh"), or one whose
+// name contains the other ("fov_deg" for fov, "radiance_rgb" for radiance).
+std::string closest_field(const std::string& key, const std::vector<std::string>& fields) {
+  if (key.size() > 64) return "";  // not a misspelling; and the distance table stays small
+  auto lower = [](std::string t) {
+    for (auto& c : t) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return t;
+  };
+  std::string best;
+  size_t best_distance = std::string::npos;
+  for (const auto& field : fields) {
+    const size_t d = edit_distance(key, field);
+    const size_t limit = std::max<size_t>(1, std::max(key.size(), field.size()) / 3);
+    const std::string& shorter = key.size() < field.size() ? key : field;
+    const std::string& longer = key.size() < field.size() ? field : key;
+    const bool contained = shorter.size() >= 3 && lower(longer).find(lower(shorter)) != std::string::npos;
+    if ((d <= limit || contained) && d < best_distance) best = field, best_distance = d;
+  }
+  return best;
+}
+
+std::string quoted(const std::string& key) { return json(key).dump(); }
+
+// Reads the fields of one JSON object. `where` is the field path of the object ("camera",
+// "meshes[0]"); empty for the top level. `fields` are the fields valid there: any other is
+// refused at once, before a missing required field, naming the field it probably misspells.
 class ObjectReader {
  public:
-  ObjectReader(const json& object, std::string where) : object_(object), where_(std::move(where)) {
-    if (!object_.is_object()) fail((where_.empty() ? std::string("top level") : where_) + ": expected an object");
+  ObjectReader(const json& object, std::string where, std::vector<std::string> fields)
+      : object_(object), where_(std::move(where)), fields_(std::move(fields)) {
+    if (!object_.is_object()) fail(place() + ": expected an object");
+    check_unknown_fields();
   }
-  bool has(const char* key) {
-    seen_.insert(key);
+  bool has(const char* key) const {
+    if (std::find(fields_.begin(), fields_.end(), key) == fields_.end())
+      throw std::logic_error(std::string("ObjectReader: field ") + key + " not declared for " + place());
     return object_.contains(key);
   }
-  const json& get(const char* key) {
+  const json& get(const char* key) const {
     if (!has(key)) fail(path(key) + ": required field is missing");
     return object_.at(key);
   }
   std::string path(const std::string& key) const { return where_.empty() ? key : where_ + "." + key; }
+  std::string place() const { return where_.empty() ? std::string("top level") : where_; }
 
-  float number(const char* key, std::optional<float> fallback = std::nullopt) {
+  float number(const char* key, std::optional<float> fallback = std::nullopt) const {
     if (fallback && !has(key)) return *fallback;
     return as_number(get(key), path(key));
   }
-  int integer(const char* key, int fallback) {
+  int integer(const char* key, int fallback) const {
     if (!has(key)) return fallback;
     const json& v = object_.at(key);
     if (!v.is_number_integer()) fail(path(key) + ": expected an integer");
@@ -51,24 +114,20 @@ class ObjectReader {
     if (!in_range) fail(path(key) + ": integer out of range");
     return int(v.get<long long>());
   }
-  bool boolean(const char* key, bool fallback) {
+  bool boolean(const char* key, bool fallback) const {
     if (!has(key)) return fallback;
     const json& v = object_.at(key);
     if (!v.is_boolean()) fail(path(key) + ": expected true or false");
     return v.get<bool>();
   }
-  std::string string(const char* key) {
+  std::string string(const char* key) const {
     const json& v = get(key);
     if (!v.is_string()) fail(path(key) + ": expected a string");
     return v.get<std::string>();
   }
-  Vec3 vec3(const char* key, std::optional<Vec3> fallback = std::nullopt) {
+  Vec3 vec3(const char* key, std::optional<Vec3> fallback = std::nullopt) const {
     if (fallback && !has(key)) return *fallback;
     return as_vec3(get(key), path(key));
-  }
-  void finish() const {
-    for (const auto& [key, value] : object_.items())
-      if (!seen_.count(key)) fail(path(key) + ": unknown field");
   }
 
   static float as_number(const json& v, const std::string& where) {
@@ -84,16 +143,38 @@ class ObjectReader {
   }
 
  private:
+  // "camera: unknown field "lookat" (did you mean "look_at"?)", at the first unknown field; any
+  // further ones are named after it ("; also unknown: ...").
+  void check_unknown_fields() const {
+    std::vector<std::string> unknown;
+    std::string first;
+    for (const auto& [key, value] : object_.items()) {
+      if (std::find(fields_.begin(), fields_.end(), key) != fields_.end()) continue;
+      if (first.empty()) first = key;
+      const std::string near = closest_field(key, fields_);
+      unknown.push_back(quoted(key) + (near.empty() ? "" : " (did you mean " + quoted(near) + "?)"));
+    }
+    if (unknown.empty()) return;
+    std::string message = place() + ": unknown field " + unknown[0];
+    if (unknown[0].find("did you mean") == std::string::npos) {
+      std::string valid;
+      for (const auto& f : fields_) valid += (valid.empty() ? "" : ", ") + f;
+      message += " (valid fields here: " + valid + ")";
+    }
+    for (size_t i = 1; i < unknown.size(); ++i) message += (i == 1 ? "; also unknown: " : ", ") + unknown[i];
+    fail_at(path(first), message);
+  }
+
   const json& object_;
   std::string where_;
-  std::set<std::string> seen_;
+  std::vector<std::string> fields_;
 };
 
 void require_nonnegative(Vec3 v, const std::string& where) {
   if (v.x < 0 || v.y < 0 || v.z < 0) fail(where + ": must not be negative");
 }
 
-CameraDesc read_camera(ObjectReader r) {
+CameraDesc read_camera(const ObjectReader& r) {
   CameraDesc c;
   c.eye = r.vec3("eye");
   c.look_at = r.vec3("look_at");
@@ -101,11 +182,10 @@ CameraDesc read_camera(ObjectReader r) {
   c.vfov_deg = r.number("fov");
   c.width = r.integer("width", 600);
   c.height = r.integer("height", 400);
-  r.finish();
   return c;
 }
 
-Transform read_transform(ObjectReader r) {
+Transform read_transform(const ObjectReader& r) {
   Transform t;
   if (r.has("scale")) {
     const json& s = r.get("scale");
@@ -115,25 +195,41 @@ Transform read_transform(ObjectReader r) {
   }
   t.rotate_deg = r.vec3("rotate_deg", Vec3{0, 0, 0});
   t.translate = r.vec3("translate", Vec3{0, 0, 0});
-  r.finish();
   return t;
 }
 
-MeshDesc read_mesh(ObjectReader r, const std::filesystem::path& scene_dir, const AssetPaths& assets) {
+MeshDesc read_mesh(const ObjectReader& r, const std::filesystem::path& scene_dir, const AssetPaths& assets) {
   MeshDesc m;
   const std::string file = r.string("file");
   m.path = assets.resolve(file, scene_dir, r.path("file"));
-  if (r.has("transform")) m.transform = read_transform(ObjectReader(r.get("transform"), r.path("transform")));
+  if (r.has("transform"))
+    m.transform = read_transform(ObjectReader(r.get("transform"), r.path("transform"), {"scale", "rotate_deg", "translate"}));
   if (r.has("default_kd")) {
     m.default_kd = r.vec3("default_kd");
     require_nonnegative(*m.default_kd, r.path("default_kd"));
     if (max_component(*m.default_kd) >= 1.0f) fail(r.path("default_kd") + ": albedo must be below 1");
   }
-  r.finish();
   return m;
 }
 
-QuadLightDesc read_quad(ObjectReader r) {
+bool is_zero(Vec3 v) { return v.x == 0 && v.y == 0 && v.z == 0; }
+
+// Why cross(edge_u, edge_v) is zero: an edge of zero length, parallel edges, or edges so short
+// that the area underflows.
+[[noreturn]] void fail_zero_area(const QuadLightDesc& q, const ObjectReader& r) {
+  const bool u_zero = is_zero(q.edge_u), v_zero = is_zero(q.edge_v);
+  if (u_zero && v_zero) fail_at(r.path("edge_u"), r.place() + ": edge_u and edge_v are both zero, so the quad has no area");
+  if (u_zero) fail(r.path("edge_u") + ": is the zero vector, so the quad has no area");
+  if (v_zero) fail(r.path("edge_v") + ": is the zero vector, so the quad has no area");
+  // Each edge scaled to a largest component of 1: the angle between them decides.
+  const Vec3 u = q.edge_u / max_component(vmax(q.edge_u, -q.edge_u));
+  const Vec3 v = q.edge_v / max_component(vmax(q.edge_v, -q.edge_v));
+  if (length(cross(u, v)) <= 1e-6f * length(u) * length(v))
+    fail_at(r.path("edge_u"), r.place() + ": edge_u and edge_v are parallel, so the quad has no area");
+  fail_at(r.path("edge_u"), r.place() + ": edge_u and edge_v are too short: the quad's area is zero in single precision");
+}
+
+QuadLightDesc read_quad(const ObjectReader& r) {
   QuadLightDesc q;
   q.corner = r.vec3("corner");
   q.edge_u = r.vec3("edge_u");
@@ -141,14 +237,13 @@ QuadLightDesc read_quad(ObjectReader r) {
   q.radiance = r.vec3("radiance");
   require_nonnegative(q.radiance, r.path("radiance"));
   const float area = length(cross(q.edge_u, q.edge_v));
-  if (!(area > 0)) fail(r.path("edge_u") + ": the quad has zero area");
+  if (!(area > 0)) fail_zero_area(q, r);
   if (!std::isfinite(area) || !is_finite(q.corner + q.edge_u + q.edge_v))
     fail(r.path("edge_u") + ": the quad is too large");
-  r.finish();
   return q;
 }
 
-SunDesc read_sun(ObjectReader r) {
+SunDesc read_sun(const ObjectReader& r) {
   SunDesc s;
   s.enabled = true;
   Vec3 dir = r.vec3("direction");
@@ -161,7 +256,6 @@ SunDesc read_sun(ObjectReader r) {
     fail(r.path("angular_radius_deg") + ": must be in (0, 45) degrees");
   s.radiance = r.vec3("radiance");
   require_nonnegative(s.radiance, r.path("radiance"));
-  r.finish();
   return s;
 }
 
@@ -172,7 +266,7 @@ GiMode parse_gi(const std::string& name, const std::string& where) {
   fail(where + ": unknown gi mode '" + name + "' (expected none, ic or path)");
 }
 
-RenderSettings read_render(ObjectReader r) {
+RenderSettings read_render(const ObjectReader& r) {
   RenderSettings s;
   s.spp = r.integer("spp", s.spp);
   s.light_samples = r.integer("light_samples", s.light_samples);
@@ -185,7 +279,6 @@ RenderSettings read_render(ObjectReader r) {
   s.overture = r.boolean("overture", s.overture);
   s.gradients = r.boolean("gradients", s.gradients);
   s.path_spp = r.integer("path_spp", s.path_spp);
-  r.finish();
   return s;
 }
 
@@ -209,7 +302,7 @@ Vec3 Transform::apply_normal(Vec3 n) const {
 
 void validate_camera(const CameraDesc& c, const std::string& where) {
   if (!(c.vfov_deg > 0 && c.vfov_deg < 180))
-    fail(where + ".fov: field of view must be in (0, 180) degrees, got " + std::to_string(c.vfov_deg));
+    fail(where + ".fov: field of view must be in (0, 180) degrees, got " + number_text(c.vfov_deg));
   // Checked before anything is allocated for the image.
   if (c.width < 1 || c.width > kMaxImageSide)
     fail(where + ".width: must be in [1, " + std::to_string(kMaxImageSide) + "] pixels, got " + std::to_string(c.width));
@@ -246,6 +339,98 @@ std::string line_column(const std::string& text, size_t offset) {
   return "line " + std::to_string(line) + ", column " + std::to_string(offset - line_start + 1);
 }
 
+bool json_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+
+// The offset just past the string that starts with the quote at `i` (or the end of the text).
+size_t string_end(const std::string& text, size_t i) {
+  for (size_t j = i + 1; j < text.size(); ++j) {
+    if (text[j] == '\\') ++j;
+    else if (text[j] == '"') return j + 1;
+  }
+  return text.size();
+}
+
+std::string decoded_key(const std::string& token) {
+  if (token.find('\\') == std::string::npos) return token.substr(1, token.size() >= 2 ? token.size() - 2 : 0);
+  try {
+    return json::parse(token).get<std::string>();
+  } catch (const json::exception&) {
+    return token;
+  }
+}
+
+// The byte offset where the field at `target` ("camera.fov", "camera.eye[1]") is written for the
+// `occurrence`-th time (0: the first): its key, or for an array element its value. Text past a
+// syntax error is walked through without harm. Iterative, so deep nesting costs no stack.
+std::optional<size_t> position_of(const std::string& text, const std::string& target, int occurrence) {
+  if (target.empty()) return std::nullopt;
+  struct Frame {
+    bool array;
+    size_t index;
+    size_t path_length;  // of `path` outside this container
+  };
+  std::vector<Frame> frames;
+  std::string path;         // of the innermost container
+  std::string member;       // ".key" (or "key" at the top) of the member whose key was read last
+  size_t member_at = 0;
+  bool expect_key = false;
+  int seen = 0;
+  for (size_t i = 0; i < text.size();) {
+    const char c = text[i];
+    if (json_space(c) || c == ':') {
+      ++i;
+    } else if (c == ',') {
+      if (!frames.empty()) {
+        if (frames.back().array) ++frames.back().index;
+        else expect_key = true;
+      }
+      ++i;
+    } else if (c == '}' || c == ']') {
+      if (!frames.empty()) {
+        path.resize(frames.back().path_length);
+        frames.pop_back();
+      }
+      expect_key = false;
+      ++i;
+    } else if (c == '"' && expect_key) {
+      const size_t end = string_end(text, i);
+      member = (path.empty() ? "" : ".") + decoded_key(text.substr(i, end - i));
+      member_at = i;
+      expect_key = false;
+      i = end;
+    } else {  // a value starts here
+      std::string segment;
+      size_t at = i;
+      if (!frames.empty()) {
+        if (frames.back().array) segment = "[" + std::to_string(frames.back().index) + "]";
+        else segment = member, at = member_at;
+        if (path.size() + segment.size() == target.size() && target.compare(0, path.size(), path) == 0 &&
+            target.compare(path.size(), segment.size(), segment) == 0 && seen++ == occurrence)
+          return at;
+      }
+      if (c == '{' || c == '[') {
+        frames.push_back({c == '[', 0, path.size()});
+        path += segment;
+        expect_key = c == '{';
+        ++i;
+      } else if (c == '"') {
+        i = string_end(text, i);
+      } else {
+        while (i < text.size() && !json_space(text[i]) && text[i] != ',' && text[i] != '}' && text[i] != ']' &&
+               text[i] != ':')
+          ++i;
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+// "line L, column C: message" where the text holds the field at `at`, else the message.
+std::string placed(const std::string& text, const std::string& at, int occurrence, const std::string& message) {
+  const auto offset = position_of(text, at, occurrence);
+  return offset ? line_column(text, *offset) + ": " + message : message;
+}
+
 // A first pass over the text that only checks it: syntax errors, numbers that overflow a double
 // (JSON has no NaN or infinity, but 1e999 parses) and duplicate keys (which nlohmann::json would
 // silently collapse), each with its line and the field path it occurs in.
@@ -253,6 +438,7 @@ class CheckingSax : public nlohmann::json_sax<json> {
  public:
   explicit CheckingSax(const std::string& text) : text_(text) {}
   std::string problem;  // empty while the text is fine
+  std::string duplicate;  // the path of a duplicate field (the problem), else empty
 
   bool null() override { return value(); }
   bool boolean(bool) override { return value(); }
@@ -275,7 +461,8 @@ class CheckingSax : public nlohmann::json_sax<json> {
     Frame& f = frames_.back();
     f.key = k;
     if (!f.keys.insert(k).second) {
-      problem = where() + ": duplicate field";
+      duplicate = where();
+      problem = duplicate + ": duplicate field";
       return false;
     }
     return true;
@@ -335,6 +522,7 @@ class CheckingSax : public nlohmann::json_sax<json> {
 SceneDesc parse_checked(const std::string& text, const std::filesystem::path& name, const AssetPaths& assets) {
   CheckingSax checker(text);
   if (!json::sax_parse(text, &checker) && checker.problem.empty()) fail("malformed JSON");
+  if (!checker.duplicate.empty()) throw FieldError(checker.problem, checker.duplicate, 1);  // at its second place
   if (!checker.problem.empty()) fail(checker.problem);
   json root;
   try {
@@ -345,42 +533,44 @@ SceneDesc parse_checked(const std::string& text, const std::filesystem::path& na
   SceneDesc scene;
   scene.file = name;
   const auto scene_dir = name.parent_path().empty() ? std::filesystem::path(".") : name.parent_path();
-  ObjectReader r(root, "");
-  scene.camera = read_camera(ObjectReader(r.get("camera"), r.path("camera")));
+  ObjectReader r(root, "", {"camera", "meshes", "quad_lights", "camera_path", "sun", "sky", "render"});
+  scene.camera = read_camera(ObjectReader(r.get("camera"), r.path("camera"), {"eye", "look_at", "up", "fov", "width", "height"}));
   validate_camera(scene.camera, r.path("camera"));
 
   const json& meshes = r.get("meshes");
   if (!meshes.is_array() || meshes.empty()) fail(r.path("meshes") + ": expected a non-empty array");
   for (size_t i = 0; i < meshes.size(); ++i)
-    scene.meshes.push_back(read_mesh(ObjectReader(meshes[i], r.path("meshes") + "[" + std::to_string(i) + "]"),
+    scene.meshes.push_back(read_mesh(ObjectReader(meshes[i], r.path("meshes") + "[" + std::to_string(i) + "]",
+                                                  {"file", "transform", "default_kd"}),
                                      scene_dir, assets));
   if (r.has("quad_lights")) {
     const json& quads = r.get("quad_lights");
     if (!quads.is_array()) fail(r.path("quad_lights") + ": expected an array");
     for (size_t i = 0; i < quads.size(); ++i)
-      scene.quad_lights.push_back(read_quad(ObjectReader(quads[i], r.path("quad_lights") + "[" + std::to_string(i) + "]")));
+      scene.quad_lights.push_back(read_quad(ObjectReader(quads[i], r.path("quad_lights") + "[" + std::to_string(i) + "]",
+                                                         {"corner", "edge_u", "edge_v", "radiance"})));
   }
   if (r.has("camera_path")) {
     const json& keys = r.get("camera_path");
     if (!keys.is_array()) fail(r.path("camera_path") + ": expected an array of keyframes");
     for (size_t i = 0; i < keys.size(); ++i) {
-      ObjectReader key(keys[i], r.path("camera_path") + "[" + std::to_string(i) + "]");
+      ObjectReader key(keys[i], r.path("camera_path") + "[" + std::to_string(i) + "]", {"eye", "look_at", "up"});
       CameraKey k{key.vec3("eye"), key.vec3("look_at"), key.vec3("up", Vec3{0, 1, 0})};
-      key.finish();
       validate_camera(k.apply(scene.camera), r.path("camera_path") + "[" + std::to_string(i) + "]");
       scene.camera_path.push_back(k);
     }
   }
-  if (r.has("sun")) scene.sun = read_sun(ObjectReader(r.get("sun"), r.path("sun")));
+  if (r.has("sun")) scene.sun = read_sun(ObjectReader(r.get("sun"), r.path("sun"), {"direction", "angular_radius_deg", "radiance"}));
   if (r.has("sky")) {
-    ObjectReader sky(r.get("sky"), r.path("sky"));
+    ObjectReader sky(r.get("sky"), r.path("sky"), {"radiance"});
     scene.sky = sky.vec3("radiance");
     require_nonnegative(scene.sky, sky.path("radiance"));
-    sky.finish();
   }
-  if (r.has("render")) scene.render = read_render(ObjectReader(r.get("render"), r.path("render")));
+  if (r.has("render")) scene.render = read_render(ObjectReader(r.get("render"), r.path("render"),
+                                                             {"spp", "light_samples", "gi", "bounces", "rays_per_record",
+                                                              "accuracy", "min_spacing", "max_spacing", "overture",
+                                                              "gradients", "path_spp"}));
   validate_render_settings(scene.render, r.path("render"));
-  r.finish();
   return scene;
 }
 
@@ -388,11 +578,15 @@ SceneDesc parse_checked(const std::string& text, const std::filesystem::path& na
 
 SceneDesc parse_scene_desc(const std::string& text, const std::filesystem::path& name,
                            const AssetPaths& assets) {
-  // Every message becomes "FILE: [line L, column C: ]field.path: problem".
+  // Every message becomes "FILE: [line L, column C: ]field.path: problem", with the place of
+  // the field where the text holds it.
   try {
     return parse_checked(text, name, assets);
+  } catch (const FieldError& e) {
+    fail(name.string() + ": " + placed(text, e.at, e.occurrence, e.what()));
   } catch (const InputError& e) {
-    fail(name.string() + ": " + e.what());
+    const std::string message = e.what();
+    fail(name.string() + ": " + placed(text, message.substr(0, message.find(": ")), 0, message));
   }
 }
 
