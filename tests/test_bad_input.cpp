@@ -233,6 +233,16 @@ std::vector<Case> cases() {
       {"eye_is_look_at", {{"scene.json", camera_with("look_at", "[0,1,3]")}}, "", "", "camera.look_at: eye and look_at coincide"},
       // --- Meshes ---
       {"mesh_missing", {{"scene.json", scene(c, R"("meshes": [{"file": "nope.obj"}], )" + kLight)}}, "", "", "meshes[0].file: 'nope.obj' not found"},
+      // An absolute path is not searched for: the message says why it names no file, and
+      // suggests a tail of it that the search path finds (here m.obj beside the scene file).
+      {"mesh_absolute_missing", {{"scene.json", scene(c, R"("meshes": [{"file": "/nonexistent-icrender/zz.obj"}], )" + kLight)}}, "", "",
+       "meshes[0].file: '/nonexistent-icrender/zz.obj' not found (an absolute path is used as given: / has no "
+       "nonexistent-icrender); to have it searched for, give it relative to a folder of the asset search path ("},
+      {"mesh_absolute_missing_hint", {{"scene.json", scene(c, R"("meshes": [{"file": "/nonexistent-icrender/m.obj"}], )" + kLight)}}, "", "",
+       "meshes[0].file: '/nonexistent-icrender/m.obj' not found (an absolute path is used as given: / has no "
+       "nonexistent-icrender); did you mean 'm.obj' (found in "},
+      {"mesh_absolute_missing_add_folder", {{"scene.json", scene(c, R"("meshes": [{"file": "/nonexistent-icrender/zz.obj"}], )" + kLight)}}, "", "",
+       "and add a folder with --assets or ICRENDER_ASSETS"},
       {"mesh_is_folder", {{"m.obj", kFolder}}, "", "", "meshes[0].file: 'm.obj' not found"},
       {"mtllib_missing", {{"m.obj", obj_with_material("nope.mtl", "white")}}, "", "", "nope.mtl"},
       {"mtllib_is_folder", {{"m.obj", obj_with_material("lib.mtl", "white")}, {"lib.mtl", kFolder}}, "", "", "lib.mtl: material library is a folder"},

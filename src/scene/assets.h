@@ -2,10 +2,12 @@
  * assets.h: the asset search path. A relative path in a scene file resolves against the scene
  * file's folder first, then each folder given with --assets, then ICRENDER_ASSETS
  * (colon-separated), then the defaults ../shared/scenes (from the working directory and from
- * the source tree).
+ * the source tree). An absolute path is used as given; when it names no file, the message says
+ * why and suggests a tail of it that the search path finds.
  */
 #pragma once
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +24,9 @@ class AssetPaths {
   const std::vector<std::filesystem::path>& folders() const { return folders_; }
 
  private:
+  std::optional<std::filesystem::path> find(const std::filesystem::path& relative,
+                                            const std::filesystem::path& base_dir) const;
+  std::string searched(const std::filesystem::path& base_dir) const;  // "base_dir, folder, ..."
   std::vector<std::filesystem::path> folders_;
 };
 
