@@ -71,6 +71,13 @@ std::string obj_with_material(const std::string& mtl, const std::string& use) {
          "\nf 1/1 3/3 2/2\nf 1/1 4/3 3/3\n";
 }
 
+// An MTL of materials `names`, each with the texture of the same index.
+std::string materials_with_textures(const std::vector<std::string>& names, const std::vector<std::string>& textures) {
+  std::string mtl;
+  for (size_t i = 0; i < names.size(); ++i) mtl += "newmtl " + names[i] + "\nKd 0.8 0.8 0.8\nmap_Kd " + textures[i] + "\n";
+  return mtl;
+}
+
 // --- PNG files made in code: a small valid one, and the same cut short. ---
 
 uint32_t crc32(const std::string& bytes) {
@@ -137,7 +144,7 @@ struct Case {
   Files files;         // written over the defaults (scene.json and m.obj, both good)
   std::string args;    // "{d}" stands for the folder; empty for the default command line
   std::string extra;   // appended to the command line
-  std::string expect;  // a substring of the error line
+  std::string expect;  // a substring of the error line ("{d}" stands for the folder)
 };
 
 const std::string kDefaultArgs = "render {d}/scene.json -o {d}/out.png --stats {d}/stats.json";
@@ -249,7 +256,24 @@ std::vector<Case> cases() {
       {"usemtl_unknown", {{"m.obj", obj_with_material("m.mtl", "zzz")}, {"m.mtl", "newmtl white\nKd 0.8 0.8 0.8\n"}}, "", "", "m.obj: material [ 'zzz' ] not found"},
       {"mtl_nan_kd", {{"m.obj", obj_with_material("m.mtl", "white")}, {"m.mtl", "newmtl white\nKd nan 0.8 0.8\n"}}, "", "", "m.mtl: line 2: Kd: 'nan'"},
       {"texture_missing", {{"m.obj", obj_with_material("m.mtl", "white")}, {"m.mtl", "newmtl white\nKd 0.8 0.8 0.8\nmap_Kd nope.png\n"}}, "", "",
-       "texture not found"},
+       "{d}/m.obj: texture not found in {d}: nope.png (material 'white')"},
+      // Every missing texture in one message, grouped by OBJ, each with the materials naming it.
+      {"textures_missing_several", {{"m.obj", obj_with_material("m.mtl", "white")}, {"m.mtl", materials_with_textures({"white", "red", "blue", "green"}, {"a.png", "b.png", "c.png", "c.png"})}},
+       "", "", "{d}/m.obj: 3 textures not found in {d}: a.png (material 'white'), b.png (material 'red'), c.png (materials 'blue', 'green')"},
+      {"textures_missing_in_two_meshes",
+       {{"scene.json", scene(c, R"("meshes": [{"file": "m.obj"}, {"file": "e.obj"}], )" + kLight)},
+        {"m.obj", obj_with_material("m.mtl", "white")}, {"m.mtl", materials_with_textures({"white", "red"}, {"a.png", "b.png"})},
+        {"e.obj", obj_with_material("e.mtl", "grey")}, {"e.mtl", materials_with_textures({"grey"}, {"sub/d.png"})}},
+       "", "", "{d}/m.obj: 2 textures not found in {d}: a.png (material 'white'), b.png (material 'red'); "
+               "{d}/e.obj: texture not found in {d}: sub/d.png (material 'grey')"},
+      {"textures_missing_many", {{"m.obj", obj_with_material("m.mtl", "m0")}, {"m.mtl", materials_with_textures(
+           {"m0", "m1", "m2", "m3", "m4", "m5", "m6", "m7", "m8", "m9", "m10", "m11"},
+           {"t0.png", "t1.png", "t2.png", "t3.png", "t4.png", "t5.png", "t6.png", "t7.png", "t8.png", "t9.png", "t10.png", "t11.png"})}},
+       "", "", "{d}/m.obj: 12 textures not found in {d}: t0.png (material 'm0'), t1.png (material 'm1'), "},
+      {"textures_missing_many_count", {{"m.obj", obj_with_material("m.mtl", "m0")}, {"m.mtl", materials_with_textures(
+           {"m0", "m1", "m2", "m3", "m4", "m5", "m6", "m7", "m8", "m9", "m10", "m11"},
+           {"t0.png", "t1.png", "t2.png", "t3.png", "t4.png", "t5.png", "t6.png", "t7.png", "t8.png", "t9.png", "t10.png", "t11.png"})}},
+       "", "", "t9.png (material 'm9'), and 2 more"},
       {"texture_not_an_image", {{"m.obj", obj_with_material("m.mtl", "white")}, {"m.mtl", "newmtl white\nKd 0.8 0.8 0.8\nmap_Kd bad.png\n"}, {"bad.png", garbage_bytes()}},
        "", "", "cannot read texture"},
       {"texture_truncated", {{"m.obj", obj_with_material("m.mtl", "white")}, {"m.mtl", "newmtl white\nKd 0.8 0.8 0.8\nmap_Kd cut.png\n"}, {"cut.png", truncated_png()}},
@@ -354,7 +378,8 @@ TEST_P(BadInput, OneLineErrorAndNothingWritten) {
   if (line.back() == '\n') line.pop_back();
   EXPECT_EQ(line.find('\n'), std::string::npos) << "more than one line";
   EXPECT_EQ(line.rfind("icrender: error: ", 0), 0u);
-  EXPECT_NE(line.find(row.expect), std::string::npos) << "expected the message to contain: " << row.expect;
+  const std::string expect = substitute(row.expect, dir.path().string());
+  EXPECT_NE(line.find(expect), std::string::npos) << "expected the message to contain: " << expect;
   EXPECT_EQ(listing(dir.path()), before) << "something was written or removed";
 }
 

@@ -51,8 +51,6 @@ int load_texture_once(Scene& scene, std::map<std::string, int>& cache, const std
                       const std::string& referrer) {
   const auto key = file.string();
   if (auto it = cache.find(key); it != cache.end()) return it->second;
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) fail(referrer + ": texture not found: " + key);
   scene.textures.push_back(Texture::load(file, referrer));
   return cache[key] = int(scene.textures.size() - 1);
 }
@@ -208,16 +206,23 @@ struct MaterialRange {
   }
 };
 
-// A material's map_Kd, resolved against the OBJ's folder and read once per OBJ; -1 without one.
+// A material's map_Kd, resolved against the OBJ's folder and read once per OBJ; -1 without one,
+// and -1 for one that names no file, which is added to `missing`.
 int kd_texture(Scene& scene, std::map<std::string, int>& cache, const MeshDesc& mesh, const tinyobj::material_t& m,
-               const std::string& obj) {
+               const std::string& obj, std::vector<MissingTexture>& missing) {
   if (m.diffuse_texname.empty()) return -1;
-  return load_texture_once(scene, cache, mesh.path.parent_path() / m.diffuse_texname, obj + ": material '" + m.name + "'");
+  const auto file = mesh.path.parent_path() / m.diffuse_texname;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) {
+    missing.push_back({mesh.path, m.diffuse_texname, m.name});
+    return -1;
+  }
+  return load_texture_once(scene, cache, file, obj + ": material '" + m.name + "'");
 }
 
 // The MTL's materials (Kd, Ke and texture; unsupported terms noted), then one fallback material.
 MaterialRange append_materials(Scene& scene, const MeshDesc& mesh, const std::vector<tinyobj::material_t>& materials,
-                               const std::string& obj) {
+                               const std::string& obj, std::vector<MissingTexture>& missing) {
   MaterialRange range;
   range.base = uint32_t(scene.materials.size());
   range.count = materials.size();
@@ -232,7 +237,7 @@ MaterialRange append_materials(Scene& scene, const MeshDesc& mesh, const std::ve
         mat.ke.x < 0 || mat.ke.y < 0 || mat.ke.z < 0)
       fail(obj + ": material '" + m.name + "' has a negative or non-finite Kd or Ke");
     mat.kd = vmin(mat.kd, Vec3(0.999f));  // energy conservation for the light transport
-    mat.kd_texture = kd_texture(scene, texture_cache, mesh, m, obj);
+    mat.kd_texture = kd_texture(scene, texture_cache, mesh, m, obj, missing);
     note_unsupported(m, unsupported);
     scene.materials.push_back(mat);
   }
@@ -338,12 +343,55 @@ void append_faces(Scene& scene, const MeshDesc& mesh, const tinyobj::ObjReader& 
 
 }  // namespace
 
-void append_obj(Scene& scene, const MeshDesc& mesh) {
+void append_obj(Scene& scene, const MeshDesc& mesh, std::vector<MissingTexture>& missing) {
   const std::string obj = mesh.path.string();
   const tinyobj::ObjReader reader = read_obj(mesh, obj);
-  const MaterialRange materials = append_materials(scene, mesh, reader.GetMaterials(), obj);
+  const MaterialRange materials = append_materials(scene, mesh, reader.GetMaterials(), obj, missing);
   const uint32_t vertex_base = append_positions(scene, mesh, reader.GetAttrib(), obj);
   append_faces(scene, mesh, reader, vertex_base, materials, obj);
+}
+
+void append_obj(Scene& scene, const MeshDesc& mesh) {
+  std::vector<MissingTexture> missing;
+  append_obj(scene, mesh, missing);
+  if (!missing.empty()) fail_missing_textures(missing);
+}
+
+void fail_missing_textures(const std::vector<MissingTexture>& missing) {
+  constexpr size_t kNamed = 10;
+  // Grouped by OBJ, each texture once with the materials that name it, in the order met.
+  struct Entry {
+    std::string file;
+    std::vector<std::string> materials;
+  };
+  std::vector<std::pair<std::filesystem::path, std::vector<Entry>>> groups;
+  for (const auto& m : missing) {
+    auto group = std::find_if(groups.begin(), groups.end(), [&](const auto& g) { return g.first == m.obj; });
+    if (group == groups.end()) group = groups.insert(groups.end(), {m.obj, {}});
+    auto& entries = group->second;
+    auto entry = std::find_if(entries.begin(), entries.end(), [&](const Entry& e) { return e.file == m.file; });
+    if (entry == entries.end()) entry = entries.insert(entries.end(), {m.file, {}});
+    if (std::find(entry->materials.begin(), entry->materials.end(), m.material) == entry->materials.end())
+      entry->materials.push_back(m.material);
+  }
+  std::string message;
+  size_t named = 0, total = 0;
+  for (const auto& [obj, entries] : groups) {
+    total += entries.size();
+    if (named == kNamed) continue;
+    const auto dir = obj.parent_path().empty() ? std::filesystem::path(".") : obj.parent_path();
+    message += (message.empty() ? "" : "; ") + obj.string() + ": " +
+               (entries.size() == 1 ? std::string("texture") : std::to_string(entries.size()) + " textures") +
+               " not found in " + dir.string() + ": ";
+    for (size_t i = 0; i < entries.size() && named < kNamed; ++i, ++named) {
+      std::string materials;
+      for (const auto& name : entries[i].materials) materials += (materials.empty() ? "'" : ", '") + name + "'";
+      message += (i ? ", " : "") + entries[i].file + " (material" + (entries[i].materials.size() > 1 ? "s " : " ") +
+                 materials + ")";
+    }
+  }
+  if (total > named) message += ", and " + std::to_string(total - named) + " more";
+  fail(message);
 }
 
 }  // namespace icr

@@ -63,7 +63,9 @@ Vec3 Scene::shading_normal(size_t tri, float b1, float b2) const {
 
 Scene load_scene(const SceneDesc& desc) {
   Scene scene;
-  for (const auto& mesh : desc.meshes) append_obj(scene, mesh);
+  std::vector<MissingTexture> missing;  // of every mesh, named in one message
+  for (const auto& mesh : desc.meshes) append_obj(scene, mesh, missing);
+  if (!missing.empty()) fail_missing_textures(missing);
   for (size_t i = 0; i < desc.quad_lights.size(); ++i) append_quad_light(scene, desc.quad_lights[i], i);
   if (scene.triangle_count() == 0) fail(desc.file.string() + ": the scene has no triangles (every mesh is empty)");
   return scene;

@@ -4,6 +4,7 @@
  * per-corner normals and texture coordinates are kept where the OBJ has them.
  */
 #pragma once
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -58,7 +59,20 @@ Scene load_scene(const SceneDesc& desc);
 // make sense in the scene they were computed for.
 uint64_t scene_fingerprint(const Scene& scene);
 
-// Appends one OBJ (with its MTL and textures) to `scene` (mesh.cpp).
+// A map_Kd that names no file. Collected, so that one message names them all.
+struct MissingTexture {
+  std::filesystem::path obj;  // the OBJ whose material names it
+  std::string file;           // as the MTL writes it, relative to the OBJ's folder
+  std::string material;
+};
+
+// Appends one OBJ (with its MTL and textures) to `scene` (mesh.cpp). A texture that names no
+// file is added to `missing` (its material keeps Kd) instead of stopping the load.
+void append_obj(Scene& scene, const MeshDesc& mesh, std::vector<MissingTexture>& missing);
+// Same, throwing InputError that names every missing texture of the OBJ.
 void append_obj(Scene& scene, const MeshDesc& mesh);
+// Throws InputError naming the missing textures, grouped by OBJ: "OBJ: 2 textures not found
+// in DIR: a.png (material 'white'), b.png (materials 'red', 'blue')"; the first ten, then a count.
+[[noreturn]] void fail_missing_textures(const std::vector<MissingTexture>& missing);
 
 }  // namespace icr
