@@ -4,8 +4,9 @@
  * non-zero exit that is not a signal, exactly one output line "icrender: error: ..." naming the
  * culprit (file, line, field or option), and nothing written (no image, no --stats file, no
  * temporary file: the folder holds exactly what the row put there).
- * Two rows that are not errors follow: degenerate triangles are skipped and counted, and a
- * scene without light renders black with a warning.
+ * Rows that are not errors follow: degenerate triangles are skipped and counted, a scene
+ * without light renders black with a warning, lights that cannot reach the scene are warned
+ * about, and unsupported MTL terms are noted with the materials that use them.
  */
 #include <gtest/gtest.h>
 
@@ -411,18 +412,31 @@ TEST(BadInputNotErrors, DegenerateTrianglesAreSkippedAndCounted) {
   EXPECT_NE(noisy.output.find("skipped 3 degenerate triangles"), std::string::npos) << noisy.output;
 }
 
+// The lines of `output` that start with `prefix`.
+std::vector<std::string> lines_starting(const std::string& output, const std::string& prefix) {
+  std::vector<std::string> lines;
+  std::stringstream in(output);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind(prefix, 0) == 0) lines.push_back(line);
+  return lines;
+}
+
+nlohmann::json read_json(const fs::path& file) {
+  std::ifstream in(file);
+  return nlohmann::json::parse(in);
+}
+
 TEST(BadInputNotErrors, NoLightGivesWarningAndBlackImage) {
   TempDir dir;
   write_files(dir, {{"scene.json", scene(kCamera, kMeshes)}, {"m.obj", kGoodObj}});
   const auto d = dir.path().string();
-  const auto result = run_cli("render " + d + "/scene.json -o " + d + "/out.exr --quiet");
-  SCOPED_TRACE(result.output);
-  ASSERT_EQ(result.exit_code, 0);
-  std::string line = result.output;
-  if (!line.empty() && line.back() == '\n') line.pop_back();
-  EXPECT_EQ(line.find('\n'), std::string::npos) << "one warning line expected";
-  EXPECT_EQ(line.rfind("icrender: warning: ", 0), 0u);
-  EXPECT_NE(line.find("no light"), std::string::npos);
+  const std::string warning = d + "/scene.json: the scene has no light; the image will be black";
+  // --quiet silences the warning; --stats lists it.
+  const auto quiet = run_cli("render " + d + "/scene.json -o " + d + "/out.exr --quiet --stats " + d + "/stats.json");
+  SCOPED_TRACE(quiet.output);
+  ASSERT_EQ(quiet.exit_code, 0);
+  EXPECT_EQ(quiet.output, "");
+  EXPECT_EQ(read_json(dir.path() / "stats.json")["warnings"], nlohmann::json::array({warning}));
   ASSERT_TRUE(fs::is_regular_file(dir.path() / "out.exr"));
   const icr::Film film = icr::read_image(dir.path() / "out.exr");
   EXPECT_EQ(film.width, 64);
@@ -432,6 +446,76 @@ TEST(BadInputNotErrors, NoLightGivesWarningAndBlackImage) {
     ASSERT_EQ(p.y, 0.0f);
     ASSERT_EQ(p.z, 0.0f);
   }
+  // Without --quiet it is one line on stderr.
+  const auto noisy = run_cli("render " + d + "/scene.json -o " + d + "/out2.exr");
+  ASSERT_EQ(noisy.exit_code, 0) << noisy.output;
+  EXPECT_EQ(lines_starting(noisy.output, "icrender: warning: "), std::vector<std::string>{"icrender: warning: " + warning})
+      << noisy.output;
+}
+
+// Lights that cannot reach the scene render, with one warning line each before the render
+// (once, however many frames), naming the light and why; --quiet silences them, --stats lists them.
+TEST(BadInputNotErrors, LightsThatCannotReachTheSceneAreWarned) {
+  TempDir dir;
+  // quad_lights[0] faces down onto the floor (fine); [1] is the same quad with its edges swapped:
+  // it faces up, away from the floor below it; [2] lies in the floor's plane. The sun's direction
+  // points below the horizon.
+  const std::string lights =
+      R"("quad_lights": [{"corner": [-0.5,1.9,-0.5], "edge_u": [1,0,0], "edge_v": [0,0,1], "radiance": [10,10,10]},
+                         {"corner": [-0.5,1.9,-0.5], "edge_u": [0,0,1], "edge_v": [1,0,0], "radiance": [10,10,10]},
+                         {"corner": [-0.5,0,-0.5], "edge_u": [1,0,0], "edge_v": [0,0,1], "radiance": [10,10,10]}],
+         "sun": {"direction": [0, -3, 4], "radiance": [1000, 1000, 1000]})";
+  write_files(dir, {{"scene.json", scene(kCamera, kMeshes + ", " + lights)}, {"m.obj", kGoodObj}});
+  const auto d = dir.path().string();
+  const std::string scene_file = d + "/scene.json: ";
+  const std::vector<std::string> expected = {
+      scene_file + "quad_lights[1]: emits away from all geometry (no mesh vertex lies in front of it: it emits along "
+                   "cross(edge_u, edge_v), here [0, 1, 0]; swap edge_u and edge_v to turn it around)",
+      scene_file + "quad_lights[2]: emits away from all geometry (every mesh vertex lies in its plane: it emits along "
+                   "cross(edge_u, edge_v), here [0, -1, 0])",
+      scene_file + "sun: below the horizon: its direction [0, -0.6, 0.8] points 36.9 degrees below the plane normal "
+                   "to camera.up [0, 1, 0], so the sun shines from underneath the scene (direction points from the "
+                   "scene towards the sun; the opposite is [0, 0.6, -0.8])"};
+
+  const auto noisy = run_cli("render " + d + "/scene.json -o " + d + "/out.png --frames 2");
+  ASSERT_EQ(noisy.exit_code, 0) << noisy.output;
+  std::vector<std::string> with_prefix;
+  for (const auto& w : expected) with_prefix.push_back("icrender: warning: " + w);
+  EXPECT_EQ(lines_starting(noisy.output, "icrender: warning: "), with_prefix) << noisy.output;
+
+  const auto quiet = run_cli("render " + d + "/scene.json -o " + d + "/still.png --quiet --stats " + d + "/stats.json");
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.output;
+  EXPECT_EQ(quiet.output, "");
+  EXPECT_EQ(read_json(dir.path() / "stats.json")["warnings"], nlohmann::json(expected));
+}
+
+TEST(BadInputNotErrors, GoodLightsGiveNoWarning) {
+  TempDir dir;
+  write_files(dir, {{"scene.json", scene(kCamera, kMeshes + ", " + kLight + R"(, "sun": {"direction": [0.3, 1, 0.2], "radiance": [1, 1, 1]})")},
+                    {"m.obj", kGoodObj}});
+  const auto d = dir.path().string();
+  const auto result = run_cli("render " + d + "/scene.json -o " + d + "/out.png --stats " + d + "/stats.json");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_EQ(lines_starting(result.output, "icrender: warning: "), std::vector<std::string>{}) << result.output;
+  EXPECT_EQ(read_json(dir.path() / "stats.json")["warnings"], nlohmann::json::array());
+}
+
+// The note on unsupported MTL terms names the materials that use each (up to 3, then a count).
+TEST(BadInputNotErrors, UnsupportedMtlTermsNameTheirMaterials) {
+  TempDir dir;
+  const std::string mtl =
+      "newmtl chrome\nKd 0.5 0.5 0.5\nKs 0.9 0.9 0.9\n"
+      "newmtl glass\nKd 0.1 0.1 0.1\nKs 1 1 1\nd 0.2\n"
+      "newmtl l1\nKd 0.2 0.6 0.2\nmap_d a.png\nnewmtl l2\nKd 0.2 0.6 0.2\nmap_d a.png\n"
+      "newmtl l3\nKd 0.2 0.6 0.2\nmap_d a.png\nnewmtl l4\nKd 0.2 0.6 0.2\nmap_d a.png\n";
+  write_files(dir, {{"scene.json", scene()}, {"m.obj", obj_with_material("m.mtl", "chrome")}, {"m.mtl", mtl}});
+  const auto d = dir.path().string();
+  const auto result = run_cli("render " + d + "/scene.json -o " + d + "/out.png");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_EQ(lines_starting(result.output, "icrender: note: unsupported"),
+            std::vector<std::string>{"icrender: note: unsupported MTL terms ignored: m.obj: Ks (materials 'chrome', "
+                                     "'glass'), d (material 'glass'), map_d (materials 'l1', 'l2', 'l3' and 1 more)"})
+      << result.output;
 }
 
 TEST(BadInputNotErrors, HelpAndVersionExitZero) {

@@ -96,6 +96,8 @@ void check_counts(const Expected& e) {
   // A scene without emitters of its own must bring light.
   const bool lit = emissive > 0 || quad_triangles > 0 || l.desc.sun.enabled || max_component(l.desc.sky) > 0;
   EXPECT_TRUE(lit) << e.shared_folder << ": the scene has no light";
+  // And every light of it can reach the scene (no sun below the horizon, no quad facing away).
+  for (const auto& w : s.report.warnings) ADD_FAILURE() << e.shared_folder << ": " << w;
 }
 
 TEST(SceneLoad, CornellBenchmark) {

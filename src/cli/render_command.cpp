@@ -62,11 +62,17 @@ void check_combinations(const Options& o, const SceneDesc& desc, CacheVariant va
 void print_load_notes(const Scene& scene) {
   if (!scene.report.unsupported.empty()) {
     std::string terms;
-    for (const auto& t : scene.report.unsupported) terms += (terms.empty() ? "" : ", ") + t;
+    for (const auto& t : scene.report.unsupported) terms += (terms.empty() ? "" : "; ") + t;
     std::cerr << "icrender: note: unsupported MTL terms ignored: " << terms << "\n";
   }
   if (scene.report.degenerate_skipped)
     std::cerr << "icrender: note: skipped " << scene.report.degenerate_skipped << " degenerate triangles\n";
+}
+
+// A warning about the scene, once: on stderr unless --quiet, and in --stats "warnings".
+void warn(const Options& o, RenderStats& stats, const std::string& warning) {
+  stats.warnings.push_back(o.scene + ": " + warning);
+  if (!o.quiet) std::cerr << "icrender: warning: " << stats.warnings.back() << "\n";
 }
 
 RenderOptions render_options(const Options& o, CacheVariant variant) {
@@ -149,10 +155,10 @@ int run_render(const Options& o) {
   RenderStats stats;
   stats.load_s = seconds_since(t0);
   if (!o.quiet) print_load_notes(scene);
+  for (const auto& w : scene.report.warnings) warn(o, stats, w);
 
   Renderer renderer(scene, desc, render_options(o, variant));  // runs its frames in an arena of o.threads
-  if (renderer.lights().empty())
-    std::cerr << "icrender: warning: " << o.scene << ": the scene has no light; the image will be black\n";
+  if (renderer.lights().empty()) warn(o, stats, "the scene has no light; the image will be black");
   const uint64_t fingerprint = scene_fingerprint(scene);
   if (!o.cache_in.empty()) {
     const uint64_t loaded = with_context("--cache-in", [&] { return load_cache(o.cache_in, *renderer.cache(), fingerprint); });

@@ -14,6 +14,7 @@ void add_frame(RenderStats& run, const RenderStats& frame) {
   RenderStats merged = frame;
   merged.load_s = run.load_s;
   merged.write_s = run.write_s;
+  merged.warnings = run.warnings;
   merged.render_s = run.render_s + frame.render_s;
   merged.render_cpu_s = run.render_cpu_s + frame.render_cpu_s;
   merged.overture_s = run.overture_s + frame.overture_s;
@@ -43,6 +44,7 @@ nlohmann::json stats_to_json(const RenderStats& s) {
                {"hemisphere", r[int(RayKind::hemisphere)]}, {"path", r[int(RayKind::path)]}, {"total", total_rays}};
   j["scene"] = {{"triangles", s.triangles}, {"materials", s.materials}, {"lights", s.lights},
                 {"emitter_triangles", s.emitter_triangles}, {"degenerate_skipped", s.degenerate_skipped}};
+  j["warnings"] = s.warnings;
   j["lookups"] = s.totals.lookups;
   j["records"] = s.has_cache ? s.cache.records : 0;
   j["records_lost"] = s.has_cache ? s.cache.records_lost : 0;

@@ -5,6 +5,7 @@
 #pragma once
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -23,10 +24,11 @@ struct RenderStats {
   int threads = 1;
   size_t triangles = 0, materials = 0, lights = 0, emitter_triangles = 0, degenerate_skipped = 0;
   int width = 0, height = 0, spp = 0;
+  std::vector<std::string> warnings;  // the run's warnings as printed, without "icrender: warning: "
 };
 
 // Folds one frame into a run's statistics: times and counters add up; the scene, the cache's
-// state and the variant are the latest frame's.
+// state and the variant are the latest frame's; the warnings are the run's.
 void add_frame(RenderStats& run, const RenderStats& frame);
 
 nlohmann::json stats_to_json(const RenderStats& stats);

@@ -10,7 +10,6 @@
 #include <fstream>
 #include <map>
 #include <optional>
-#include <set>
 #include <sstream>
 #include <string_view>
 
@@ -34,17 +33,35 @@ void check_obj_warnings(const std::string& warnings, const std::string& obj) {
   }
 }
 
-void note_unsupported(const tinyobj::material_t& m, std::set<std::string>& terms) {
+// The materials that use each unsupported term, by term.
+using UnsupportedTerms = std::map<std::string, std::vector<std::string>>;
+
+void note_unsupported(const tinyobj::material_t& m, UnsupportedTerms& terms) {
   auto nonzero = [](const float* v) { return v[0] != 0 || v[1] != 0 || v[2] != 0; };
-  if (nonzero(m.specular)) terms.insert("Ks");
-  if (nonzero(m.transmittance)) terms.insert("Tf");
-  if (m.dissolve < 1.0f) terms.insert("d");
-  if (!m.specular_texname.empty()) terms.insert("map_Ks");
-  if (!m.bump_texname.empty()) terms.insert("map_bump");
-  if (!m.alpha_texname.empty()) terms.insert("map_d");
-  if (!m.normal_texname.empty()) terms.insert("norm");
-  if (!m.emissive_texname.empty()) terms.insert("map_Ke");
-  if (!m.ambient_texname.empty()) terms.insert("map_Ka");
+  auto note = [&](const char* term) { terms[term].push_back(m.name); };
+  if (nonzero(m.specular)) note("Ks");
+  if (nonzero(m.transmittance)) note("Tf");
+  if (m.dissolve < 1.0f) note("d");
+  if (!m.specular_texname.empty()) note("map_Ks");
+  if (!m.bump_texname.empty()) note("map_bump");
+  if (!m.alpha_texname.empty()) note("map_d");
+  if (!m.normal_texname.empty()) note("norm");
+  if (!m.emissive_texname.empty()) note("map_Ke");
+  if (!m.ambient_texname.empty()) note("map_Ka");
+}
+
+// "m.obj: Ks (materials 'chrome', 'glass'), d (materials 'a', 'b', 'c' and 2 more)"; empty
+// when the OBJ uses no unsupported term.
+std::string describe_unsupported(const UnsupportedTerms& terms, const std::string& obj_name) {
+  constexpr size_t kNamed = 3;
+  std::string text;
+  for (const auto& [term, materials] : terms) {
+    std::string names;
+    for (size_t i = 0; i < std::min(materials.size(), kNamed); ++i) names += (i ? ", '" : "'") + materials[i] + "'";
+    if (materials.size() > kNamed) names += " and " + std::to_string(materials.size() - kNamed) + " more";
+    text += (text.empty() ? obj_name + ": " : ", ") + term + " (material" + (materials.size() > 1 ? "s " : " ") + names + ")";
+  }
+  return text;
 }
 
 int load_texture_once(Scene& scene, std::map<std::string, int>& cache, const std::filesystem::path& file,
@@ -226,7 +243,7 @@ MaterialRange append_materials(Scene& scene, const MeshDesc& mesh, const std::ve
   MaterialRange range;
   range.base = uint32_t(scene.materials.size());
   range.count = materials.size();
-  std::set<std::string> unsupported;
+  UnsupportedTerms unsupported;
   std::map<std::string, int> texture_cache;
   for (const auto& m : materials) {
     Material mat;
@@ -247,7 +264,7 @@ MaterialRange append_materials(Scene& scene, const MeshDesc& mesh, const std::ve
   fallback.kd = mesh.default_kd.value_or(Vec3(0.5f));
   scene.materials.push_back(fallback);
   range.fallback = uint32_t(scene.materials.size() - 1);
-  for (const auto& term : unsupported) scene.report.unsupported.push_back(term + " (" + mesh.path.filename().string() + ")");
+  if (!unsupported.empty()) scene.report.unsupported.push_back(describe_unsupported(unsupported, mesh.path.filename().string()));
   return range;
 }
 

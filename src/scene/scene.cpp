@@ -4,6 +4,7 @@
 #include "scene/scene.h"
 
 #include "core/error.h"
+#include "core/format.h"
 #include "core/hash.h"
 
 namespace icr {
@@ -36,6 +37,54 @@ void append_quad_light(Scene& scene, const QuadLightDesc& quad, size_t index) {
   }
 }
 
+// Whether every point of `points` lies behind or in the plane through `corner` with normal `n`
+// (unit), within `tolerance`; `some_behind` says whether one lies strictly behind it.
+bool none_in_front(const std::vector<Vec3>& points, size_t count, Vec3 corner, Vec3 n, float tolerance,
+                   bool& some_behind) {
+  some_behind = false;
+  for (size_t i = 0; i < count; ++i) {
+    const float d = dot(points[i] - corner, n);
+    if (d > tolerance) return false;
+    if (d < -tolerance) some_behind = true;
+  }
+  return true;
+}
+
+// Lights that cannot reach the scene, one line each: a sun below the horizon (its direction
+// below the plane normal to the camera's up) and a quad light with no mesh vertex on its
+// emitting side. Cheap tests on the description and the vertices, not on visibility.
+std::vector<std::string> light_warnings(const SceneDesc& desc, const Scene& scene, size_t mesh_vertices) {
+  std::vector<std::string> warnings;
+  const float extent = length(scene.bounds.hi - scene.bounds.lo);
+  const float tolerance = 1e-6f * (std::isfinite(extent) ? std::max(extent, 1.0f) : 1.0f);
+  for (size_t i = 0; i < desc.quad_lights.size(); ++i) {
+    const QuadLightDesc& q = desc.quad_lights[i];
+    Vec3 n = cross(q.edge_u, q.edge_v);
+    n = n / std::max({std::fabs(n.x), std::fabs(n.y), std::fabs(n.z)});  // so that squaring cannot overflow
+    n = normalize(n);
+    bool some_behind = false;
+    if (!none_in_front(scene.positions, mesh_vertices, q.corner, n, tolerance, some_behind)) continue;
+    const std::string along = "it emits along cross(edge_u, edge_v), here " + vec3_text(n, 3);
+    warnings.push_back("quad_lights[" + std::to_string(i) + "]: emits away from all geometry (" +
+                       (some_behind ? "no mesh vertex lies in front of it: " + along + "; swap edge_u and edge_v to turn it around"
+                                    : "every mesh vertex lies in its plane: " + along) +
+                       ")");
+  }
+  if (desc.sun.enabled) {
+    const Vec3 up = normalize(desc.camera.up / max_component(vmax(desc.camera.up, -desc.camera.up)));
+    const float sine = dot(desc.sun.direction, up);
+    if (sine < -1e-6f) {
+      const float degrees = std::asin(std::min(1.0f, -sine)) * 180.0f / kPi;
+      warnings.push_back("sun: below the horizon: its direction " + vec3_text(desc.sun.direction, 3) + " points " +
+                         number_text(degrees, 3) + " degrees below the plane normal to camera.up " +
+                         vec3_text(desc.camera.up) +
+                         ", so the sun shines from underneath the scene (direction points from the scene towards "
+                         "the sun; the opposite is " + vec3_text(-desc.sun.direction, 3) + ")");
+    }
+  }
+  return warnings;
+}
+
 }  // namespace
 
 Vec3 Scene::albedo(size_t tri, float b1, float b2, Texture::Detail detail) const {
@@ -66,8 +115,10 @@ Scene load_scene(const SceneDesc& desc) {
   std::vector<MissingTexture> missing;  // of every mesh, named in one message
   for (const auto& mesh : desc.meshes) append_obj(scene, mesh, missing);
   if (!missing.empty()) fail_missing_textures(missing);
+  const size_t mesh_vertices = scene.positions.size();
   for (size_t i = 0; i < desc.quad_lights.size(); ++i) append_quad_light(scene, desc.quad_lights[i], i);
   if (scene.triangle_count() == 0) fail(desc.file.string() + ": the scene has no triangles (every mesh is empty)");
+  scene.report.warnings = light_warnings(desc, scene, mesh_vertices);
   return scene;
 }
 

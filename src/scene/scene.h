@@ -24,7 +24,11 @@ struct Material {
 
 struct LoadReport {
   size_t degenerate_skipped = 0;          // zero-area or degenerate triangles dropped at load
-  std::vector<std::string> unsupported;   // MTL terms seen and ignored, each once
+  // MTL terms seen and ignored, one entry per OBJ that has some, naming the materials that use
+  // them (up to 3 a term): "m.obj: Ks (materials 'chrome', 'glass'), d (material 'glass')".
+  std::vector<std::string> unsupported;
+  // Lights that cannot reach the scene, one line each, without the file: "sun: below the
+  // horizon: ...", "quad_lights[2]: emits away from all geometry (...)".
   std::vector<std::string> warnings;
 };
 
@@ -51,8 +55,9 @@ struct Scene {
   Vec3 shading_normal(size_t tri, float b1, float b2) const;
 };
 
-// Loads every mesh of the description and adds its quad lights as emissive geometry.
-// Throws InputError for unreadable or malformed input.
+// Loads every mesh of the description and adds its quad lights as emissive geometry, noting
+// in report.warnings the lights that cannot reach the scene. Throws InputError for unreadable
+// or malformed input.
 Scene load_scene(const SceneDesc& desc);
 
 // A hash of the scene's geometry and materials: cache files record it, since records only
