@@ -198,6 +198,8 @@ std::vector<Case> cases() {
        R"(camera: unknown field "fov_deg" (did you mean "fov"?))"},
       {"misspelt_two_fields", {{"scene.json", scene(R"("eye": [0,1,3], "lookat": [0,1,0], "fov_deg": 40)")}}, "", "",
        R"(camera: unknown field "lookat" (did you mean "look_at"?); also unknown: "fov_deg" (did you mean "fov"?))"},
+      {"unknown_many", {{"scene.json", camera_with("a1", R"(1, "a2": 2, "a3": 3, "a4": 4, "a5": 5, "a6": 6, "a7": 7)")}}, "", "",
+       R"(camera: unknown field "a1" (valid fields here: eye, look_at, up, fov, width, height); also unknown: "a2", "a3", "a4", "a5" and 2 more)"},
       {"misspelt_meshes", {{"scene.json", scene(c, R"("mesh": [{"file": "m.obj"}], )" + kLight)}}, "", "",
        R"(top level: unknown field "mesh" (did you mean "meshes"?))"},
       {"misspelt_radiance", {{"scene.json", scene(c, kMeshes + R"(, "quad_lights": [{"corner": [0,1,0], "edge_u": [1,0,0], "edge_v": [0,0,1], "radiace": [1,1,1]}])")}},

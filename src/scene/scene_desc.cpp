@@ -75,7 +75,12 @@ std::string closest_field(const std::string& key, const std::vector<std::string>
   return best;
 }
 
-std::string quoted(const std::string& key) { return json(key).dump(); }
+// A field name in quotes, as JSON writes it; cut short when absurdly long.
+std::string quoted(const std::string& key) {
+  constexpr size_t kLongest = 64;
+  const std::string shown = key.size() > kLongest ? key.substr(0, kLongest) + "..." : key;
+  return json(shown).dump(-1, ' ', false, json::error_handler_t::replace);
+}
 
 // Reads the fields of one JSON object. `where` is the field path of the object ("camera",
 // "meshes[0]"); empty for the top level. `fields` are the fields valid there: any other is
@@ -143,14 +148,18 @@ class ObjectReader {
   }
 
  private:
-  // "camera: unknown field "lookat" (did you mean "look_at"?)", at the first unknown field; any
-  // further ones are named after it ("; also unknown: ...").
+  // "camera: unknown field "lookat" (did you mean "look_at"?)", at the first unknown field (or
+  // with the valid fields listed when none is close); a few further ones are named after it
+  // ("; also unknown: ...").
   void check_unknown_fields() const {
+    constexpr size_t kNamed = 5;
     std::vector<std::string> unknown;
     std::string first;
+    size_t count = 0;
     for (const auto& [key, value] : object_.items()) {
       if (std::find(fields_.begin(), fields_.end(), key) != fields_.end()) continue;
-      if (first.empty()) first = key;
+      if (count++ == 0) first = key;
+      if (unknown.size() == kNamed) continue;
       const std::string near = closest_field(key, fields_);
       unknown.push_back(quoted(key) + (near.empty() ? "" : " (did you mean " + quoted(near) + "?)"));
     }
@@ -162,6 +171,7 @@ class ObjectReader {
       message += " (valid fields here: " + valid + ")";
     }
     for (size_t i = 1; i < unknown.size(); ++i) message += (i == 1 ? "; also unknown: " : ", ") + unknown[i];
+    if (count > unknown.size()) message += " and " + std::to_string(count - unknown.size()) + " more";
     fail_at(path(first), message);
   }
 
