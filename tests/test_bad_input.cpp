@@ -4,8 +4,9 @@
  * non-zero exit that is not a signal, exactly one output line "icrender: error: ..." naming the
  * culprit (file, line, field or option), and nothing written (no image, no --stats file, no
  * temporary file: the folder holds exactly what the row put there).
- * Two rows that are not errors follow: degenerate triangles are skipped and counted, and a
- * scene without light renders black with a warning.
+ * Rows that are not errors follow: degenerate triangles are skipped and counted, a scene
+ * without light renders black with a warning, lights that cannot reach the scene are warned
+ * about, and unsupported MTL terms are noted with the materials that use them.
  */
 #include <gtest/gtest.h>
 
@@ -69,6 +70,13 @@ std::string camera_without(const std::string& key) {
 std::string obj_with_material(const std::string& mtl, const std::string& use) {
   return "mtllib " + mtl + "\n" + kQuadVertices + "vt 0 0\nvt 1 0\nvt 1 1\nusemtl " + use +
          "\nf 1/1 3/3 2/2\nf 1/1 4/3 3/3\n";
+}
+
+// An MTL of materials `names`, each with the texture of the same index.
+std::string materials_with_textures(const std::vector<std::string>& names, const std::vector<std::string>& textures) {
+  std::string mtl;
+  for (size_t i = 0; i < names.size(); ++i) mtl += "newmtl " + names[i] + "\nKd 0.8 0.8 0.8\nmap_Kd " + textures[i] + "\n";
+  return mtl;
 }
 
 // --- PNG files made in code: a small valid one, and the same cut short. ---
@@ -137,7 +145,7 @@ struct Case {
   Files files;         // written over the defaults (scene.json and m.obj, both good)
   std::string args;    // "{d}" stands for the folder; empty for the default command line
   std::string extra;   // appended to the command line
-  std::string expect;  // a substring of the error line
+  std::string expect;  // a substring of the error line ("{d}" stands for the folder)
 };
 
 const std::string kDefaultArgs = "render {d}/scene.json -o {d}/out.png --stats {d}/stats.json";
@@ -172,12 +180,39 @@ std::vector<Case> cases() {
       {"number_for_file", {{"scene.json", scene(c, R"("meshes": [{"file": 3}])")}}, "", "", "meshes[0].file: expected a string"},
       {"object_for_meshes", {{"scene.json", scene(c, R"("meshes": {"file": "m.obj"})")}}, "", "", "meshes: expected a non-empty array"},
       // --- Unknown and duplicate fields ---
-      {"unknown_top_level", {{"scene.json", scene(c, kMeshes + ", " + kLight + R"(, "frobs": 1)")}}, "", "", "scene.json: frobs: unknown field"},
-      {"unknown_in_camera", {{"scene.json", camera_with("zoom", "2")}}, "", "", "camera.zoom: unknown field"},
-      {"unknown_in_mesh", {{"scene.json", scene(c, R"("meshes": [{"file": "m.obj", "scale": 2}])")}}, "", "", "meshes[0].scale: unknown field"},
+      {"unknown_top_level", {{"scene.json", scene(c, kMeshes + ", " + kLight + R"(, "frobs": 1)")}}, "", "",
+       R"(top level: unknown field "frobs" (valid fields here: camera, meshes, quad_lights, camera_path, sun, sky, render))"},
+      {"unknown_in_camera", {{"scene.json", camera_with("zoom", "2")}}, "", "",
+       R"(camera: unknown field "zoom" (valid fields here: eye, look_at, up, fov, width, height))"},
+      {"unknown_in_mesh", {{"scene.json", scene(c, R"("meshes": [{"file": "m.obj", "scale": 2}])")}}, "", "",
+       R"(meshes[0]: unknown field "scale" (valid fields here: file, transform, default_kd))"},
       {"unknown_in_light", {{"scene.json", scene(c, kMeshes + R"(, "quad_lights": [{"corner": [0,1,0], "edge_u": [1,0,0], "edge_v": [0,0,1], "radiance": [1,1,1], "power": 5}])")}},
-       "", "", "quad_lights[0].power: unknown field"},
+       "", "", R"(quad_lights[0]: unknown field "power")"},
+      // A misspelt field is named with the field it probably means, before the field it leaves
+      // missing (look_at, fov, meshes, radiance are required), at its line and column.
+      {"misspelt_look_at", {{"scene.json", scene(R"("eye": [0,1,3], "lookat": [0,1,0], "fov": 40)")}}, "", "",
+       R"(scene.json: line 1, column 29: camera: unknown field "lookat" (did you mean "look_at"?))"},
+      {"misspelt_look_at_multiline", {{"scene.json", "{\n  \"camera\": {\n    \"eye\": [0,1,3], \"lookat\": [0,1,0], \"fov\": 40\n  },\n  " + kMeshes + "\n}\n"}}, "", "",
+       R"(scene.json: line 3, column 21: camera: unknown field "lookat" (did you mean "look_at"?))"},
+      {"misspelt_fov", {{"scene.json", scene(R"("eye": [0,1,3], "look_at": [0,1,0], "fov_deg": 40)")}}, "", "",
+       R"(camera: unknown field "fov_deg" (did you mean "fov"?))"},
+      {"misspelt_two_fields", {{"scene.json", scene(R"("eye": [0,1,3], "lookat": [0,1,0], "fov_deg": 40)")}}, "", "",
+       R"(camera: unknown field "lookat" (did you mean "look_at"?); also unknown: "fov_deg" (did you mean "fov"?))"},
+      {"unknown_many", {{"scene.json", camera_with("a1", R"(1, "a2": 2, "a3": 3, "a4": 4, "a5": 5, "a6": 6, "a7": 7)")}}, "", "",
+       R"(camera: unknown field "a1" (valid fields here: eye, look_at, up, fov, width, height); also unknown: "a2", "a3", "a4", "a5" and 2 more)"},
+      {"misspelt_meshes", {{"scene.json", scene(c, R"("mesh": [{"file": "m.obj"}], )" + kLight)}}, "", "",
+       R"(top level: unknown field "mesh" (did you mean "meshes"?))"},
+      {"misspelt_radiance", {{"scene.json", scene(c, kMeshes + R"(, "quad_lights": [{"corner": [0,1,0], "edge_u": [1,0,0], "edge_v": [0,0,1], "radiace": [1,1,1]}])")}},
+       "", "", R"(quad_lights[0]: unknown field "radiace" (did you mean "radiance"?))"},
+      {"misspelt_sky_radiance", {{"scene.json", scene(c, kMeshes + R"(, "sky": {"radiance_rgb": [1,1,1]})")}}, "", "",
+       R"(sky: unknown field "radiance_rgb" (did you mean "radiance"?))"},
+      {"misspelt_sun_direction", {{"scene.json", scene(c, kMeshes + R"(, "sun": {"direciton": [0,1,0], "radiance": [1,1,1]})")}}, "", "",
+       R"(sun: unknown field "direciton" (did you mean "direction"?))"},
+      {"misspelt_render_field", {{"scene.json", scene(c, kMeshes + R"(, "render": {"bounce": 2})")}}, "", "",
+       R"(render: unknown field "bounce" (did you mean "bounces"?))"},
       {"duplicate_field", {{"scene.json", scene(c + R"(, "fov": 50)")}}, "", "", "camera.fov: duplicate field"},
+      {"duplicate_field_place", {{"scene.json", "{\"camera\": {\"fov\": 40,\n  \"fov\": 50}}"}}, "", "",
+       "scene.json: line 2, column 3: camera.fov: duplicate field"},
       // --- Numbers that overflow ---
       {"overflow_fov", {{"scene.json", camera_with("fov", "1e999")}}, "", "", "camera.fov: number '1e999' is out of range"},
       {"overflow_in_vec3", {{"scene.json", camera_with("eye", "[0, -1e999, 3]")}}, "", "", "camera.eye[1]: number"},
@@ -194,16 +229,54 @@ std::vector<Case> cases() {
       {"fov_zero", {{"scene.json", camera_with("fov", "0")}}, "", "", "camera.fov: field of view must be in (0, 180)"},
       {"fov_180", {{"scene.json", camera_with("fov", "180")}}, "", "", "camera.fov: field of view must be in (0, 180)"},
       {"fov_negative", {{"scene.json", camera_with("fov", "-10")}}, "", "", "camera.fov: field of view must be in (0, 180)"},
+      {"fov_200_as_written", {{"scene.json", camera_with("fov", "200")}}, "", "", "camera.fov: field of view must be in (0, 180) degrees, got 200"},
+      {"fov_fraction_as_written", {{"scene.json", camera_with("fov", "180.5")}}, "", "", "degrees, got 180.5"},
+      // --- Quad lights ---
+      {"quad_zero_edge_v", {{"scene.json", scene(c, kMeshes + R"(, "quad_lights": [{"corner": [0,1,0], "edge_u": [1,0,0], "edge_v": [0,0,0], "radiance": [1,1,1]}])")}},
+       "", "", "quad_lights[0].edge_v: is the zero vector, so the quad has no area"},
+      {"quad_zero_edge_u", {{"scene.json", scene(c, kMeshes + R"(, "quad_lights": [{"corner": [0,1,0], "edge_u": [0,0,0], "edge_v": [0,0,1], "radiance": [1,1,1]}])")}},
+       "", "", "quad_lights[0].edge_u: is the zero vector, so the quad has no area"},
+      {"quad_both_edges_zero", {{"scene.json", scene(c, kMeshes + R"(, "quad_lights": [{"corner": [0,1,0], "edge_u": [0,0,0], "edge_v": [0,0,0], "radiance": [1,1,1]}])")}},
+       "", "", "quad_lights[0]: edge_u and edge_v are both zero, so the quad has no area"},
+      {"quad_parallel_edges", {{"scene.json", scene(c, kMeshes + R"(, "quad_lights": [{"corner": [0,1,0], "edge_u": [1,0,1], "edge_v": [-2,0,-2], "radiance": [1,1,1]}])")}},
+       "", "", "quad_lights[0]: edge_u and edge_v are parallel, so the quad has no area"},
       {"eye_is_look_at", {{"scene.json", camera_with("look_at", "[0,1,3]")}}, "", "", "camera.look_at: eye and look_at coincide"},
       // --- Meshes ---
       {"mesh_missing", {{"scene.json", scene(c, R"("meshes": [{"file": "nope.obj"}], )" + kLight)}}, "", "", "meshes[0].file: 'nope.obj' not found"},
+      // An absolute path is not searched for: the message says why it names no file, and
+      // suggests a tail of it that the search path finds (here m.obj beside the scene file).
+      {"mesh_absolute_missing", {{"scene.json", scene(c, R"("meshes": [{"file": "/nonexistent-icrender/zz.obj"}], )" + kLight)}}, "", "",
+       "meshes[0].file: '/nonexistent-icrender/zz.obj' not found (an absolute path is used as given: / has no "
+       "nonexistent-icrender); to have it searched for, give it relative to a folder of the asset search path ("},
+      {"mesh_absolute_missing_hint", {{"scene.json", scene(c, R"("meshes": [{"file": "/nonexistent-icrender/m.obj"}], )" + kLight)}}, "", "",
+       "meshes[0].file: '/nonexistent-icrender/m.obj' not found (an absolute path is used as given: / has no "
+       "nonexistent-icrender); did you mean 'm.obj' (found in "},
+      {"mesh_absolute_missing_add_folder", {{"scene.json", scene(c, R"("meshes": [{"file": "/nonexistent-icrender/zz.obj"}], )" + kLight)}}, "", "",
+       "and add a folder with --assets or ICRENDER_ASSETS"},
       {"mesh_is_folder", {{"m.obj", kFolder}}, "", "", "meshes[0].file: 'm.obj' not found"},
       {"mtllib_missing", {{"m.obj", obj_with_material("nope.mtl", "white")}}, "", "", "nope.mtl"},
       {"mtllib_is_folder", {{"m.obj", obj_with_material("lib.mtl", "white")}, {"lib.mtl", kFolder}}, "", "", "lib.mtl: material library is a folder"},
       {"usemtl_unknown", {{"m.obj", obj_with_material("m.mtl", "zzz")}, {"m.mtl", "newmtl white\nKd 0.8 0.8 0.8\n"}}, "", "", "m.obj: material [ 'zzz' ] not found"},
       {"mtl_nan_kd", {{"m.obj", obj_with_material("m.mtl", "white")}, {"m.mtl", "newmtl white\nKd nan 0.8 0.8\n"}}, "", "", "m.mtl: line 2: Kd: 'nan'"},
       {"texture_missing", {{"m.obj", obj_with_material("m.mtl", "white")}, {"m.mtl", "newmtl white\nKd 0.8 0.8 0.8\nmap_Kd nope.png\n"}}, "", "",
-       "texture not found"},
+       "{d}/m.obj: texture not found in {d}: nope.png (material 'white')"},
+      // Every missing texture in one message, grouped by OBJ, each with the materials naming it.
+      {"textures_missing_several", {{"m.obj", obj_with_material("m.mtl", "white")}, {"m.mtl", materials_with_textures({"white", "red", "blue", "green"}, {"a.png", "b.png", "c.png", "c.png"})}},
+       "", "", "{d}/m.obj: 3 textures not found in {d}: a.png (material 'white'), b.png (material 'red'), c.png (materials 'blue', 'green')"},
+      {"textures_missing_in_two_meshes",
+       {{"scene.json", scene(c, R"("meshes": [{"file": "m.obj"}, {"file": "e.obj"}], )" + kLight)},
+        {"m.obj", obj_with_material("m.mtl", "white")}, {"m.mtl", materials_with_textures({"white", "red"}, {"a.png", "b.png"})},
+        {"e.obj", obj_with_material("e.mtl", "grey")}, {"e.mtl", materials_with_textures({"grey"}, {"sub/d.png"})}},
+       "", "", "{d}/m.obj: 2 textures not found in {d}: a.png (material 'white'), b.png (material 'red'); "
+               "{d}/e.obj: texture not found in {d}: sub/d.png (material 'grey')"},
+      {"textures_missing_many", {{"m.obj", obj_with_material("m.mtl", "m0")}, {"m.mtl", materials_with_textures(
+           {"m0", "m1", "m2", "m3", "m4", "m5", "m6", "m7", "m8", "m9", "m10", "m11"},
+           {"t0.png", "t1.png", "t2.png", "t3.png", "t4.png", "t5.png", "t6.png", "t7.png", "t8.png", "t9.png", "t10.png", "t11.png"})}},
+       "", "", "{d}/m.obj: 12 textures not found in {d}: t0.png (material 'm0'), t1.png (material 'm1'), "},
+      {"textures_missing_many_count", {{"m.obj", obj_with_material("m.mtl", "m0")}, {"m.mtl", materials_with_textures(
+           {"m0", "m1", "m2", "m3", "m4", "m5", "m6", "m7", "m8", "m9", "m10", "m11"},
+           {"t0.png", "t1.png", "t2.png", "t3.png", "t4.png", "t5.png", "t6.png", "t7.png", "t8.png", "t9.png", "t10.png", "t11.png"})}},
+       "", "", "t9.png (material 'm9'), and 2 more"},
       {"texture_not_an_image", {{"m.obj", obj_with_material("m.mtl", "white")}, {"m.mtl", "newmtl white\nKd 0.8 0.8 0.8\nmap_Kd bad.png\n"}, {"bad.png", garbage_bytes()}},
        "", "", "cannot read texture"},
       {"texture_truncated", {{"m.obj", obj_with_material("m.mtl", "white")}, {"m.mtl", "newmtl white\nKd 0.8 0.8 0.8\nmap_Kd cut.png\n"}, {"cut.png", truncated_png()}},
@@ -308,7 +381,8 @@ TEST_P(BadInput, OneLineErrorAndNothingWritten) {
   if (line.back() == '\n') line.pop_back();
   EXPECT_EQ(line.find('\n'), std::string::npos) << "more than one line";
   EXPECT_EQ(line.rfind("icrender: error: ", 0), 0u);
-  EXPECT_NE(line.find(row.expect), std::string::npos) << "expected the message to contain: " << row.expect;
+  const std::string expect = substitute(row.expect, dir.path().string());
+  EXPECT_NE(line.find(expect), std::string::npos) << "expected the message to contain: " << expect;
   EXPECT_EQ(listing(dir.path()), before) << "something was written or removed";
 }
 
@@ -340,18 +414,31 @@ TEST(BadInputNotErrors, DegenerateTrianglesAreSkippedAndCounted) {
   EXPECT_NE(noisy.output.find("skipped 3 degenerate triangles"), std::string::npos) << noisy.output;
 }
 
+// The lines of `output` that start with `prefix`.
+std::vector<std::string> lines_starting(const std::string& output, const std::string& prefix) {
+  std::vector<std::string> lines;
+  std::stringstream in(output);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind(prefix, 0) == 0) lines.push_back(line);
+  return lines;
+}
+
+nlohmann::json read_json(const fs::path& file) {
+  std::ifstream in(file);
+  return nlohmann::json::parse(in);
+}
+
 TEST(BadInputNotErrors, NoLightGivesWarningAndBlackImage) {
   TempDir dir;
   write_files(dir, {{"scene.json", scene(kCamera, kMeshes)}, {"m.obj", kGoodObj}});
   const auto d = dir.path().string();
-  const auto result = run_cli("render " + d + "/scene.json -o " + d + "/out.exr --quiet");
-  SCOPED_TRACE(result.output);
-  ASSERT_EQ(result.exit_code, 0);
-  std::string line = result.output;
-  if (!line.empty() && line.back() == '\n') line.pop_back();
-  EXPECT_EQ(line.find('\n'), std::string::npos) << "one warning line expected";
-  EXPECT_EQ(line.rfind("icrender: warning: ", 0), 0u);
-  EXPECT_NE(line.find("no light"), std::string::npos);
+  const std::string warning = d + "/scene.json: the scene has no light; the image will be black";
+  // --quiet silences the warning; --stats lists it.
+  const auto quiet = run_cli("render " + d + "/scene.json -o " + d + "/out.exr --quiet --stats " + d + "/stats.json");
+  SCOPED_TRACE(quiet.output);
+  ASSERT_EQ(quiet.exit_code, 0);
+  EXPECT_EQ(quiet.output, "");
+  EXPECT_EQ(read_json(dir.path() / "stats.json")["warnings"], nlohmann::json::array({warning}));
   ASSERT_TRUE(fs::is_regular_file(dir.path() / "out.exr"));
   const icr::Film film = icr::read_image(dir.path() / "out.exr");
   EXPECT_EQ(film.width, 64);
@@ -361,6 +448,76 @@ TEST(BadInputNotErrors, NoLightGivesWarningAndBlackImage) {
     ASSERT_EQ(p.y, 0.0f);
     ASSERT_EQ(p.z, 0.0f);
   }
+  // Without --quiet it is one line on stderr.
+  const auto noisy = run_cli("render " + d + "/scene.json -o " + d + "/out2.exr");
+  ASSERT_EQ(noisy.exit_code, 0) << noisy.output;
+  EXPECT_EQ(lines_starting(noisy.output, "icrender: warning: "), std::vector<std::string>{"icrender: warning: " + warning})
+      << noisy.output;
+}
+
+// Lights that cannot reach the scene render, with one warning line each before the render
+// (once, however many frames), naming the light and why; --quiet silences them, --stats lists them.
+TEST(BadInputNotErrors, LightsThatCannotReachTheSceneAreWarned) {
+  TempDir dir;
+  // quad_lights[0] faces down onto the floor (fine); [1] is the same quad with its edges swapped:
+  // it faces up, away from the floor below it; [2] lies in the floor's plane. The sun's direction
+  // points below the horizon.
+  const std::string lights =
+      R"("quad_lights": [{"corner": [-0.5,1.9,-0.5], "edge_u": [1,0,0], "edge_v": [0,0,1], "radiance": [10,10,10]},
+                         {"corner": [-0.5,1.9,-0.5], "edge_u": [0,0,1], "edge_v": [1,0,0], "radiance": [10,10,10]},
+                         {"corner": [-0.5,0,-0.5], "edge_u": [1,0,0], "edge_v": [0,0,1], "radiance": [10,10,10]}],
+         "sun": {"direction": [0, -3, 4], "radiance": [1000, 1000, 1000]})";
+  write_files(dir, {{"scene.json", scene(kCamera, kMeshes + ", " + lights)}, {"m.obj", kGoodObj}});
+  const auto d = dir.path().string();
+  const std::string scene_file = d + "/scene.json: ";
+  const std::vector<std::string> expected = {
+      scene_file + "quad_lights[1]: emits away from all geometry (no mesh vertex lies in front of it: it emits along "
+                   "cross(edge_u, edge_v), here [0, 1, 0]; swap edge_u and edge_v to turn it around)",
+      scene_file + "quad_lights[2]: emits away from all geometry (every mesh vertex lies in its plane: it emits along "
+                   "cross(edge_u, edge_v), here [0, -1, 0])",
+      scene_file + "sun: below the horizon: its direction [0, -0.6, 0.8] points 36.9 degrees below the plane normal "
+                   "to camera.up [0, 1, 0], so the sun shines from underneath the scene (direction points from the "
+                   "scene towards the sun; the opposite is [0, 0.6, -0.8])"};
+
+  const auto noisy = run_cli("render " + d + "/scene.json -o " + d + "/out.png --frames 2");
+  ASSERT_EQ(noisy.exit_code, 0) << noisy.output;
+  std::vector<std::string> with_prefix;
+  for (const auto& w : expected) with_prefix.push_back("icrender: warning: " + w);
+  EXPECT_EQ(lines_starting(noisy.output, "icrender: warning: "), with_prefix) << noisy.output;
+
+  const auto quiet = run_cli("render " + d + "/scene.json -o " + d + "/still.png --quiet --stats " + d + "/stats.json");
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.output;
+  EXPECT_EQ(quiet.output, "");
+  EXPECT_EQ(read_json(dir.path() / "stats.json")["warnings"], nlohmann::json(expected));
+}
+
+TEST(BadInputNotErrors, GoodLightsGiveNoWarning) {
+  TempDir dir;
+  write_files(dir, {{"scene.json", scene(kCamera, kMeshes + ", " + kLight + R"(, "sun": {"direction": [0.3, 1, 0.2], "radiance": [1, 1, 1]})")},
+                    {"m.obj", kGoodObj}});
+  const auto d = dir.path().string();
+  const auto result = run_cli("render " + d + "/scene.json -o " + d + "/out.png --stats " + d + "/stats.json");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_EQ(lines_starting(result.output, "icrender: warning: "), std::vector<std::string>{}) << result.output;
+  EXPECT_EQ(read_json(dir.path() / "stats.json")["warnings"], nlohmann::json::array());
+}
+
+// The note on unsupported MTL terms names the materials that use each (up to 3, then a count).
+TEST(BadInputNotErrors, UnsupportedMtlTermsNameTheirMaterials) {
+  TempDir dir;
+  const std::string mtl =
+      "newmtl chrome\nKd 0.5 0.5 0.5\nKs 0.9 0.9 0.9\n"
+      "newmtl glass\nKd 0.1 0.1 0.1\nKs 1 1 1\nd 0.2\n"
+      "newmtl l1\nKd 0.2 0.6 0.2\nmap_d a.png\nnewmtl l2\nKd 0.2 0.6 0.2\nmap_d a.png\n"
+      "newmtl l3\nKd 0.2 0.6 0.2\nmap_d a.png\nnewmtl l4\nKd 0.2 0.6 0.2\nmap_d a.png\n";
+  write_files(dir, {{"scene.json", scene()}, {"m.obj", obj_with_material("m.mtl", "chrome")}, {"m.mtl", mtl}});
+  const auto d = dir.path().string();
+  const auto result = run_cli("render " + d + "/scene.json -o " + d + "/out.png");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_EQ(lines_starting(result.output, "icrender: note: unsupported"),
+            std::vector<std::string>{"icrender: note: unsupported MTL terms ignored: m.obj: Ks (materials 'chrome', "
+                                     "'glass'), d (material 'glass'), map_d (materials 'l1', 'l2', 'l3' and 1 more)"})
+      << result.output;
 }
 
 TEST(BadInputNotErrors, HelpAndVersionExitZero) {

@@ -4,6 +4,7 @@
  * per-corner normals and texture coordinates are kept where the OBJ has them.
  */
 #pragma once
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -23,7 +24,11 @@ struct Material {
 
 struct LoadReport {
   size_t degenerate_skipped = 0;          // zero-area or degenerate triangles dropped at load
-  std::vector<std::string> unsupported;   // MTL terms seen and ignored, each once
+  // MTL terms seen and ignored, one entry per OBJ that has some, naming the materials that use
+  // them (up to 3 a term): "m.obj: Ks (materials 'chrome', 'glass'), d (material 'glass')".
+  std::vector<std::string> unsupported;
+  // Lights that cannot reach the scene, one line each, without the file: "sun: below the
+  // horizon: ...", "quad_lights[2]: emits away from all geometry (...)".
   std::vector<std::string> warnings;
 };
 
@@ -50,15 +55,29 @@ struct Scene {
   Vec3 shading_normal(size_t tri, float b1, float b2) const;
 };
 
-// Loads every mesh of the description and adds its quad lights as emissive geometry.
-// Throws InputError for unreadable or malformed input.
+// Loads every mesh of the description and adds its quad lights as emissive geometry, noting
+// in report.warnings the lights that cannot reach the scene. Throws InputError for unreadable
+// or malformed input.
 Scene load_scene(const SceneDesc& desc);
 
 // A hash of the scene's geometry and materials: cache files record it, since records only
 // make sense in the scene they were computed for.
 uint64_t scene_fingerprint(const Scene& scene);
 
-// Appends one OBJ (with its MTL and textures) to `scene` (mesh.cpp).
+// A map_Kd that names no file. Collected, so that one message names them all.
+struct MissingTexture {
+  std::filesystem::path obj;  // the OBJ whose material names it
+  std::string file;           // as the MTL writes it, relative to the OBJ's folder
+  std::string material;
+};
+
+// Appends one OBJ (with its MTL and textures) to `scene` (mesh.cpp). A texture that names no
+// file is added to `missing` (its material keeps Kd) instead of stopping the load.
+void append_obj(Scene& scene, const MeshDesc& mesh, std::vector<MissingTexture>& missing);
+// Same, throwing InputError that names every missing texture of the OBJ.
 void append_obj(Scene& scene, const MeshDesc& mesh);
+// Throws InputError naming the missing textures, grouped by OBJ: "OBJ: 2 textures not found
+// in DIR: a.png (material 'white'), b.png (materials 'red', 'blue')"; the first ten, then a count.
+[[noreturn]] void fail_missing_textures(const std::vector<MissingTexture>& missing);
 
 }  // namespace icr
