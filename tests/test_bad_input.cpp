@@ -1,6 +1,7 @@
 /*
- * test_bad_input.cpp: bad input to the real icrender binary. Each row of the table writes a few
- * files into a fresh folder, runs `icrender render ...` and checks the rule for bad input: a
+ * test_bad_input.cpp: bad input to the icrender command. Each row of the table writes a few
+ * files into a fresh folder, runs `icrender render ...` (in-process, through the CLI's library
+ * entry point; eight rows also through the real executable) and checks the rule for bad input: a
  * non-zero exit that is not a signal, exactly one output line "icrender: error: ..." naming the
  * culprit (file, line, field or option), and nothing written (no image, no --stats file, no
  * temporary file: the folder holds exactly what the row put there).
@@ -23,11 +24,14 @@
 
 #include "film/film.h"
 #include "film/image_io.h"
+#include "cli_support.h"
 #include "support.h"
 
 namespace {
 namespace fs = std::filesystem;
+using icr::test::CliResult;
 using icr::test::run_cli;
+using icr::test::run_cli_in_process;
 using icr::test::TempDir;
 
 using Files = std::vector<std::pair<std::string, std::string>>;
@@ -361,16 +365,15 @@ std::set<std::string> listing(const fs::path& dir) {
   return names;
 }
 
-class BadInput : public testing::TestWithParam<Case> {};
+using Runner = CliResult (*)(const std::string& args);
 
-TEST_P(BadInput, OneLineErrorAndNothingWritten) {
-  const Case& row = GetParam();
+void check_refused(const Case& row, Runner run) {
   TempDir dir;
   write_files(dir, {{"scene.json", scene()}, {"m.obj", kGoodObj}});
   write_files(dir, row.files);
   const auto before = listing(dir.path());
   const std::string args = substitute((row.args.empty() ? kDefaultArgs : row.args) + " " + row.extra, dir.path().string());
-  const auto result = run_cli(args);
+  const auto result = run(args);
   SCOPED_TRACE("icrender " + args + "\n--- output:\n" + result.output);
 
   EXPECT_NE(result.exit_code, 0);
@@ -386,8 +389,27 @@ TEST_P(BadInput, OneLineErrorAndNothingWritten) {
   EXPECT_EQ(listing(dir.path()), before) << "something was written or removed";
 }
 
+// Every row in-process, through the CLI's library entry point: no process start-up per row.
+class BadInput : public testing::TestWithParam<Case> {};
+TEST_P(BadInput, OneLineErrorAndNothingWritten) { check_refused(GetParam(), run_cli_in_process); }
 INSTANTIATE_TEST_SUITE_P(Table, BadInput, testing::ValuesIn(cases()),
                          [](const testing::TestParamInfo<Case>& info) { return info.param.name; });
+
+// A few rows of each kind through the real executable: its exit status and its streams.
+std::vector<Case> executable_cases() {
+  const std::set<std::string> names = {"malformed_json", "misspelt_look_at", "texture_missing", "vertex_nan",
+                                       "cli_width_zero", "cli_height_text", "cache_file_corrupt", "cache_memory_cap"};
+  std::vector<Case> out;
+  for (const Case& c : cases())
+    if (names.count(c.name)) out.push_back(c);
+  return out;
+}
+class BadInputExecutable : public testing::TestWithParam<Case> {};
+TEST_P(BadInputExecutable, OneLineErrorAndNothingWritten) { check_refused(GetParam(), run_cli); }
+INSTANTIATE_TEST_SUITE_P(Rows, BadInputExecutable, testing::ValuesIn(executable_cases()),
+                         [](const testing::TestParamInfo<Case>& info) { return info.param.name; });
+
+TEST(BadInputExecutable, TheRowsAreThere) { EXPECT_EQ(executable_cases().size(), 8u); }
 
 // --- Not errors ---
 
@@ -399,7 +421,7 @@ TEST(BadInputNotErrors, DegenerateTrianglesAreSkippedAndCounted) {
                           "f 1 3 2\nf 1 4 3\nf 1 1 2\nf 3 3 3\nf 5 6 7\n";
   write_files(dir, {{"scene.json", scene()}, {"m.obj", obj}});
   const auto d = dir.path().string();
-  const auto result = run_cli("render " + d + "/scene.json -o " + d + "/out.png --stats " + d + "/stats.json --quiet");
+  const auto result = run_cli_in_process("render " + d + "/scene.json -o " + d + "/out.png --stats " + d + "/stats.json --quiet");
   SCOPED_TRACE(result.output);
   ASSERT_EQ(result.exit_code, 0);
   EXPECT_TRUE(fs::is_regular_file(dir.path() / "out.png"));
@@ -409,7 +431,7 @@ TEST(BadInputNotErrors, DegenerateTrianglesAreSkippedAndCounted) {
   EXPECT_EQ(stats["scene"]["degenerate_skipped"].get<int>(), 3);
   EXPECT_EQ(stats["scene"]["triangles"].get<int>(), 2 + 2);  // two floor triangles, two for the light
   // Without --quiet the count is noted.
-  const auto noisy = run_cli("render " + d + "/scene.json -o " + d + "/out2.png");
+  const auto noisy = run_cli_in_process("render " + d + "/scene.json -o " + d + "/out2.png");
   EXPECT_EQ(noisy.exit_code, 0);
   EXPECT_NE(noisy.output.find("skipped 3 degenerate triangles"), std::string::npos) << noisy.output;
 }
@@ -434,7 +456,7 @@ TEST(BadInputNotErrors, NoLightGivesWarningAndBlackImage) {
   const auto d = dir.path().string();
   const std::string warning = d + "/scene.json: the scene has no light; the image will be black";
   // --quiet silences the warning; --stats lists it.
-  const auto quiet = run_cli("render " + d + "/scene.json -o " + d + "/out.exr --quiet --stats " + d + "/stats.json");
+  const auto quiet = run_cli_in_process("render " + d + "/scene.json -o " + d + "/out.exr --quiet --stats " + d + "/stats.json");
   SCOPED_TRACE(quiet.output);
   ASSERT_EQ(quiet.exit_code, 0);
   EXPECT_EQ(quiet.output, "");
@@ -449,7 +471,7 @@ TEST(BadInputNotErrors, NoLightGivesWarningAndBlackImage) {
     ASSERT_EQ(p.z, 0.0f);
   }
   // Without --quiet it is one line on stderr.
-  const auto noisy = run_cli("render " + d + "/scene.json -o " + d + "/out2.exr");
+  const auto noisy = run_cli_in_process("render " + d + "/scene.json -o " + d + "/out2.exr");
   ASSERT_EQ(noisy.exit_code, 0) << noisy.output;
   EXPECT_EQ(lines_starting(noisy.output, "icrender: warning: "), std::vector<std::string>{"icrender: warning: " + warning})
       << noisy.output;
@@ -479,13 +501,13 @@ TEST(BadInputNotErrors, LightsThatCannotReachTheSceneAreWarned) {
                    "to camera.up [0, 1, 0], so the sun shines from underneath the scene (direction points from the "
                    "scene towards the sun; the opposite is [0, 0.6, -0.8])"};
 
-  const auto noisy = run_cli("render " + d + "/scene.json -o " + d + "/out.png --frames 2");
+  const auto noisy = run_cli_in_process("render " + d + "/scene.json -o " + d + "/out.png --frames 2");
   ASSERT_EQ(noisy.exit_code, 0) << noisy.output;
   std::vector<std::string> with_prefix;
   for (const auto& w : expected) with_prefix.push_back("icrender: warning: " + w);
   EXPECT_EQ(lines_starting(noisy.output, "icrender: warning: "), with_prefix) << noisy.output;
 
-  const auto quiet = run_cli("render " + d + "/scene.json -o " + d + "/still.png --quiet --stats " + d + "/stats.json");
+  const auto quiet = run_cli_in_process("render " + d + "/scene.json -o " + d + "/still.png --quiet --stats " + d + "/stats.json");
   ASSERT_EQ(quiet.exit_code, 0) << quiet.output;
   EXPECT_EQ(quiet.output, "");
   EXPECT_EQ(read_json(dir.path() / "stats.json")["warnings"], nlohmann::json(expected));
@@ -496,7 +518,7 @@ TEST(BadInputNotErrors, GoodLightsGiveNoWarning) {
   write_files(dir, {{"scene.json", scene(kCamera, kMeshes + ", " + kLight + R"(, "sun": {"direction": [0.3, 1, 0.2], "radiance": [1, 1, 1]})")},
                     {"m.obj", kGoodObj}});
   const auto d = dir.path().string();
-  const auto result = run_cli("render " + d + "/scene.json -o " + d + "/out.png --stats " + d + "/stats.json");
+  const auto result = run_cli_in_process("render " + d + "/scene.json -o " + d + "/out.png --stats " + d + "/stats.json");
   ASSERT_EQ(result.exit_code, 0) << result.output;
   EXPECT_EQ(lines_starting(result.output, "icrender: warning: "), std::vector<std::string>{}) << result.output;
   EXPECT_EQ(read_json(dir.path() / "stats.json")["warnings"], nlohmann::json::array());
@@ -512,7 +534,7 @@ TEST(BadInputNotErrors, UnsupportedMtlTermsNameTheirMaterials) {
       "newmtl l3\nKd 0.2 0.6 0.2\nmap_d a.png\nnewmtl l4\nKd 0.2 0.6 0.2\nmap_d a.png\n";
   write_files(dir, {{"scene.json", scene()}, {"m.obj", obj_with_material("m.mtl", "chrome")}, {"m.mtl", mtl}});
   const auto d = dir.path().string();
-  const auto result = run_cli("render " + d + "/scene.json -o " + d + "/out.png");
+  const auto result = run_cli_in_process("render " + d + "/scene.json -o " + d + "/out.png");
   ASSERT_EQ(result.exit_code, 0) << result.output;
   EXPECT_EQ(lines_starting(result.output, "icrender: note: unsupported"),
             std::vector<std::string>{"icrender: note: unsupported MTL terms ignored: m.obj: Ks (materials 'chrome', "

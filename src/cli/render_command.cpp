@@ -148,12 +148,13 @@ struct RemoveImagesUnlessDone {
 int run_render(const Options& o) {
   const auto t0 = std::chrono::steady_clock::now();
   check_output_files(o);
-  // Textures and the output image need the image module: load it while the scene loads.
-  const ImageCodecPreload image_module;
   const CacheVariant variant = with_context("--cache:", [&] { return parse_cache_variant(o.cache); });
   SceneDesc desc = load_scene_desc(o.scene, AssetPaths(o.assets));
   apply_overrides(o, desc);
   check_combinations(o, desc, variant);
+  // Textures and the output image need the image module: load it while the meshes load (not
+  // before: a refused scene file or option costs no module load).
+  const ImageCodecPreload image_module;
   const Scene scene = load_scene(desc);
   RenderStats stats;
   stats.load_s = seconds_since(t0);
