@@ -61,6 +61,7 @@ GiMode parse_gi_mode(const std::string& name) {
 }
 
 void add_render_options(CLI::App& render, Options& o) {
+  const RenderSettings defaults;  // the help names the defaults where they are set
   render.add_option("scene", o.scene, "scene file (JSON)")->required();
   render.add_option("-o,--output", o.output, "output image (.exr, .png or .hdr)")->required();
   render.add_option("--threads", o.threads, "TBB threads (may exceed the cores)")->check(int_in(1, 4096));
@@ -71,10 +72,10 @@ void add_render_options(CLI::App& render, Options& o) {
   render.add_option("--stats", o.stats, "write statistics as JSON");
   render.add_flag("--quiet", o.quiet, "no progress or notes on stderr");
   render.add_option("--gi", o.gi, "indirect light: none, ic (default) or path")->check(CLI::IsMember({"none", "ic", "path"}));
-  render.add_option("--bounces", o.bounces, "indirect diffuse bounces (default 1)")->check(int_in(0, 16));
-  render.add_option("--rays-per-record", o.rays_per_record, "hemisphere rays per record (default 512)")->check(int_in(16, 65536));
+  render.add_option("--bounces", o.bounces, "indirect diffuse bounces (default " + std::to_string(defaults.bounces) + ")")->check(int_in(0, 16));
+  render.add_option("--rays-per-record", o.rays_per_record, "hemisphere rays per record (default " + std::to_string(defaults.rays_per_record) + ")")->check(int_in(16, 65536));
   render.add_option("--light-samples", o.light_samples, "area-light samples per camera sample")->check(int_in(1, 4096));
-  render.add_option("--accuracy", o.accuracy, "Ward's accuracy a (default " + short_number(kDefaultAccuracy) + ")")
+  render.add_option("--accuracy", o.accuracy, "Ward's accuracy a (default " + short_number(defaults.accuracy) + ")")
       ->check(finite_in(1e-4, 2.0));
   render.add_option("--min-spacing", o.min_spacing, "smallest record radius, pixels")->check(finite_in(1e-3, 1e5));
   render.add_option("--max-spacing", o.max_spacing, "largest record radius, pixels")->check(finite_in(1e-3, 1e5));
@@ -82,7 +83,7 @@ void add_render_options(CLI::App& render, Options& o) {
   render.add_flag("--no-overture", o.no_overture, "skip the overture pass")->excludes(overture);
   render.add_flag("--no-gradients", o.no_gradients, "interpolate records without their gradients");
   render.add_option("--cache", o.cache, "cache variant: tra, lck, lw or wf (default)")->check(CLI::IsMember({"tra", "lck", "lw", "wf"}));
-  render.add_option("--seed", o.seed, "seed of every random stream (default 0)")->check(int_in(0, 4294967295LL));
+  render.add_option("--seed", o.seed, "seed of every random stream (default " + std::to_string(defaults.seed) + ")")->check(int_in(0, 4294967295LL));
   render.add_option("--frames", o.frames, "frames to render; the cache lives on between them")->check(int_in(1, 100000));
   render.add_flag("--orbit", o.orbit, "animate a 360-degree orbit of the eye around the look-at point");
   render.add_option("--video", o.video, "encode the frames to a video with ffmpeg");
