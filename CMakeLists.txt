@@ -29,6 +29,7 @@ if(ICRENDER_ASAN)
 endif()
 
 find_package(TBB REQUIRED)
+find_package(Threads REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -55,7 +56,7 @@ function(icr_part name)
   target_link_libraries(icr_${name} PUBLIC ${P_DEPENDS} ${P_LIBS})
 endfunction()
 
-icr_part(core LIBS TBB::tbb ${CMAKE_DL_LIBS}
+icr_part(core LIBS TBB::tbb Threads::Threads ${CMAKE_DL_LIBS}
   SOURCES src/core/sampling.cpp src/core/error.cpp src/core/atomic_file.cpp src/core/progress.cpp src/core/image_codec.cpp)
 set_target_properties(icr_core PROPERTIES POSITION_INDEPENDENT_CODE ON)  # the image module links it too
 target_compile_definitions(icr_core PRIVATE ICRENDER_MODULE_DIR="${CMAKE_BINARY_DIR}")

@@ -4,6 +4,8 @@
 #include "core/image_codec.h"
 
 #include <dlfcn.h>
+#include <sys/resource.h>
+#include <sys/syscall.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -60,7 +62,8 @@ const ImageCodec& image_codec() {
 }
 
 ImageCodecPreload::ImageCodecPreload() {
-  loading_.run([] {
+  loading_ = std::thread([] {
+    setpriority(PRIO_PROCESS, pid_t(syscall(SYS_gettid)), 19);  // this thread only (Linux); best effort
     try {
       image_codec();
     } catch (const InputError&) {
@@ -69,6 +72,6 @@ ImageCodecPreload::ImageCodecPreload() {
   });
 }
 
-ImageCodecPreload::~ImageCodecPreload() { loading_.wait(); }
+ImageCodecPreload::~ImageCodecPreload() { loading_.join(); }
 
 }  // namespace icr

@@ -4,9 +4,11 @@
  * OpenImageIO brings 260 shared libraries whose loading and relocation cost about 0.45 s per
  * process. The executable therefore does not link it: the codec (src/oiio, built as the
  * module libicrender_oiio.so) is dlopen'ed the first time an image is read or written, and
- * preload_image_codec() starts that load on a TBB worker while the scene loads, so that a
- * render pays for it only where nothing else is running. --version, --help and refusals of
- * bad options never load it.
+ * ImageCodecPreload starts that load early, in a thread of its own at the lowest scheduling
+ * priority (nice 19), so that it runs on whatever core the scene loading and the render leave
+ * idle and never slows them down. It is a dedicated thread, not a TBB task: the rendering
+ * threads must not inherit its priority. --version, --help and refusals of bad options never
+ * load the module.
  *
  * The module is looked for beside the running executable, then in the build folder it was
  * built in. A missing or broken module is an InputError naming the path tried.
@@ -15,7 +17,7 @@
 #include <memory>
 #include <string>
 
-#include <tbb/task_group.h>
+#include <thread>
 
 namespace icr {
 
@@ -50,7 +52,7 @@ struct ImageCodec {
 // The codec, loading the module on the first call (thread-safe; later calls are free).
 const ImageCodec& image_codec();
 
-// Starts loading the module on a TBB worker; the destructor waits for it.
+// Starts loading the module in a low-priority thread; the destructor waits for it.
 class ImageCodecPreload {
  public:
   ImageCodecPreload();
@@ -59,7 +61,7 @@ class ImageCodecPreload {
   ImageCodecPreload& operator=(const ImageCodecPreload&) = delete;
 
  private:
-  tbb::task_group loading_;
+  std::thread loading_;
 };
 
 }  // namespace icr

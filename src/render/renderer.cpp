@@ -56,10 +56,8 @@ void Renderer::set_camera(const CameraDesc& camera) { camera_ = std::make_unique
 
 Film Renderer::render_frame(RenderStats& stats) {
   // The frame runs in an arena of exactly the requested size; global_control lifts TBB's
-  // default cap (the core count) so that more threads than cores really run. One thread more
-  // than the arena: a worker may still be busy outside it, loading the image module in the
-  // background (core/image_codec.h), and must not take a place of the render's.
-  tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, size_t(options_.threads) + 1);
+  // default cap (the core count) so that more threads than cores really run.
+  tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, size_t(options_.threads));
   tbb::task_arena arena(options_.threads);
   Film film;
   const double cpu_start = process_cpu_seconds();
