@@ -3,21 +3,45 @@
  */
 #include "tasks/cached_indirect.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include "tasks/cache_insert.h"
 #include "tasks/irradiance_evaluate.h"
 
 namespace icr {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// What a timed interval costs beyond the work inside it (the tail of one clock read and the
+// head of the next: about 30 ns on this host's kvm-clock, a fifth of a lookup): the smallest
+// of many back-to-back intervals, measured once and subtracted from each timed lookup.
+double clock_overhead_seconds() {
+  static const double overhead = [] {
+    double least = 1.0;
+    for (int i = 0; i < 256; ++i) {
+      const auto a = Clock::now();
+      const auto b = Clock::now();
+      least = std::min(least, std::chrono::duration<double>(b - a).count());
+    }
+    return least;
+  }();
+  return overhead;
+}
+
+}  // namespace
 
 Vec3 cached_indirect(const PassContext& pass, const SurfacePoint& sp, uint32_t level, ThreadStats& stats) {
-  using Clock = std::chrono::steady_clock;
   Vec3 e;
   const bool timed = (stats.lookups & 15) == 0;  // time 1 lookup in 16: clock reads cost more than a hit
   const auto start = timed ? Clock::now() : Clock::time_point();
   ++stats.lookups;
   const bool found = pass.cache->lookup(sp.p, sp.ns, level, e);
-  if (timed) stats.interpolate_seconds += 16 * std::chrono::duration<double>(Clock::now() - start).count();
+  if (timed) {
+    const double seconds = std::chrono::duration<double>(Clock::now() - start).count() - clock_overhead_seconds();
+    stats.interpolate_seconds += 16 * std::max(0.0, seconds);
+  }
   if (found) {
     ++stats.interpolated;
     return e;
