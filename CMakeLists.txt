@@ -71,7 +71,7 @@ icr_part(scene DEPENDS core LIBS tinyobjloader::tinyobjloader nlohmann_json::nlo
   SOURCES src/scene/assets.cpp src/scene/camera.cpp src/scene/texture.cpp src/scene/mesh.cpp
           src/scene/scene_desc.cpp src/scene/scene.cpp)
 target_compile_definitions(icr_scene PRIVATE ICRENDER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-icr_part(accel DEPENDS core scene LIBS embree SOURCES src/accel/accel.cpp)
+icr_part(accel DEPENDS core scene LIBS embree TBB::tbb SOURCES src/accel/accel.cpp src/accel/ray_log.cpp)
 icr_part(light DEPENDS core scene accel SOURCES src/light/lights.cpp)
 icr_part(cache DEPENDS core LIBS TBB::tbb
   SOURCES src/cache/octree.cpp src/cache/cache.cpp src/cache/tra.cpp src/cache/lck.cpp src/cache/lw.cpp

@@ -7,7 +7,10 @@
  *  - the counts add up (records held = records inserted) and records_lost = 0.
  * Runs in the "stress" label, which .ci/run also builds and runs under ThreadSanitizer.
  * ICRENDER_STRESS_SCALE (default 1) multiplies the operation counts; ICRENDER_SOAK_SECONDS
- * turns the 64-thread case into a soak of that many seconds.
+ * turns the 64-thread case into a soak of that many seconds, or of kSoakRecords records when
+ * those come first (the cache's 2 GiB cap holds about 2 million of these sparse, tiny-radius
+ * records, each listed in several octree nodes: a soak runs until
+ * its time is up, not until the machine is fast enough to fill the cap).
  */
 #include <gtest/gtest.h>
 
@@ -54,6 +57,8 @@ struct Outcome {
 // happens-before edges of its scheduler are invisible to TSan and would show as false races.
 // The caches themselves do not care which threads call them (LW's thread-local caches are
 // keyed by the calling thread).
+constexpr uint64_t kSoakRecords = 1500000;
+
 void hammer(IrradianceCache& cache, int threads, uint32_t per_thread, Outcome& out,
             double soak_seconds) {
   const auto start = std::chrono::steady_clock::now();
@@ -62,8 +67,10 @@ void hammer(IrradianceCache& cache, int threads, uint32_t per_thread, Outcome& o
     for (uint32_t i = 0;; ++i) {
       const bool soak = soak_seconds > 0;
       if (!soak && i >= per_thread) break;
+      // relaxed: a budget; overshooting it by a few records per thread is harmless.
       if (soak && (i & 255) == 0 &&
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > soak_seconds)
+          (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > soak_seconds ||
+           out.inserted.load(std::memory_order_relaxed) >= kSoakRecords))
         break;
       const Record r = make_record(uint32_t(t), i);
       cache.insert(r);

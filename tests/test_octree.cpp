@@ -90,3 +90,27 @@ TEST(Octree, AWalkSeesEveryRecordOnce) {
 
 }  // namespace
 }  // namespace icr
+
+namespace icr {
+namespace {
+
+// Node lists grow in chunks of 4 * 4^k entries; every slot maps to one chunk and offset, in order.
+TEST(Octree, SlotsMapToConsecutiveChunkPositions) {
+  int chunk = -1;
+  uint32_t offset = 0, expected_chunk = 0, expected_offset = 0;
+  for (uint32_t slot = 0; slot < 2000000; ++slot) {
+    chunk_of_slot(slot, chunk, offset);
+    ASSERT_EQ(uint32_t(chunk), expected_chunk) << "slot " << slot;
+    ASSERT_EQ(offset, expected_offset) << "slot " << slot;
+    if (++expected_offset == NodeBlock::chunk_size(expected_chunk)) {
+      ++expected_chunk;
+      expected_offset = 0;
+    }
+  }
+  chunk_of_slot(4 * ((1u << 24) - 1) / 3, chunk, offset);  // the first slot past 12 chunks
+  EXPECT_EQ(chunk, NodeBlock::kChunks);
+  EXPECT_EQ(offset, 0u);
+}
+
+}  // namespace
+}  // namespace icr

@@ -82,6 +82,7 @@ bool Accel::segment_occluded(Vec3 p, Vec3 n, Vec3 q, RayKind kind, RayCounts& co
 bool Accel::intersect(Vec3 o, Vec3 d, float tfar, Hit& hit, RayKind kind, RayCounts& counts) const {
   if (!valid_direction(d) || !is_finite(o)) return false;
   counts.add(kind);
+  if (ray_log_) ray_log_->add(o, d, tfar, int(kind), false);
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRayHit rh;
@@ -109,6 +110,7 @@ bool Accel::intersect(Vec3 o, Vec3 d, float tfar, Hit& hit, RayKind kind, RayCou
 bool Accel::occluded(Vec3 o, Vec3 d, float tfar, RayKind kind, RayCounts& counts) const {
   if (!valid_direction(d) || !is_finite(o)) return true;
   counts.add(kind);
+  if (ray_log_) ray_log_->add(o, d, tfar, int(kind), true);
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRay ray;

@@ -10,6 +10,7 @@
 
 #include <embree3/rtcore.h>
 
+#include "accel/ray_log.h"
 #include "core/math.h"
 #include "scene/scene.h"
 
@@ -50,6 +51,11 @@ class Accel {
   // another surface; the segment stops an offset short of q so q's own surface never counts.
   bool segment_occluded(Vec3 p, Vec3 geometric_normal, Vec3 q, RayKind kind, RayCounts& counts) const;
 
+  // While set, every ray handed to Embree is also appended to `log` (--record-rays).
+  void set_ray_log(RayLog* log) { ray_log_ = log; }
+  // The Embree scene, for tools that cast rays themselves (perf/raylimit).
+  RTCScene embree_scene() const { return rtc_scene_; }
+
  private:
   // Embree reports errors through a callback inside its own frames, where throwing is not
   // allowed: the callback records the first message and build steps throw after the call.
@@ -66,6 +72,7 @@ class Accel {
   RTCDevice device_ = nullptr;
   RTCScene rtc_scene_ = nullptr;
   float offset_scale_ = 1e-4f;
+  RayLog* ray_log_ = nullptr;
 };
 
 }  // namespace icr

@@ -57,7 +57,7 @@ uint32_t Octree::insert(const Record& r, OctreeCounters& counters) {
 }
 
 void Octree::insert_below(uint32_t node, Vec3 center, float half, int depth, bool home, Insertion& ins) {
-  if (depth >= kMaxDepth || half < ins.influence) {
+  if (depth >= kMaxDepth || half * 0.5f < ins.influence) {
     append(node, ins, home);
     return;
   }
@@ -101,7 +101,7 @@ void Octree::append(uint32_t node, const Insertion& ins, bool home) {
   // acquire: see the zeroed contents of a chunk another thread installed.
   NodeEntry* chunk = b.chunk[i][k].load(std::memory_order_acquire);
   if (!chunk) {
-    const uint32_t size = NodeBlock::kFirstChunk << k;
+    const uint32_t size = NodeBlock::chunk_size(uint32_t(k));
     auto* fresh = new NodeEntry[size]();
     NodeEntry* expected = nullptr;
     // acq_rel: release publishes our zeroed chunk; acquire on failure sees the winner's.

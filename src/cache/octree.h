@@ -10,8 +10,9 @@
  *
  * Placement (Ward's octree, stored the way pbrt stores it): a record whose influence sphere
  * has radius r (= a * R_i) is listed in every node of one depth that its sphere's bounding
- * box overlaps, the depth where a node's half size first falls below r (so 8 to 27 nodes). A
- * lookup then needs only the one path of nodes that contain the point: every record whose
+ * box overlaps: the deepest depth whose nodes' half size is at least r (so 1 to 8 nodes; one
+ * level deeper lists it in up to 27, which tests fewer entries per lookup but took three times
+ * the memory, measured). A lookup then needs only the one path of nodes that contain the point: every record whose
  * sphere reaches the point is listed on that path exactly once. One of a record's entries, the
  * one on the path of its own position, is its home: walks over all records use home entries.
  *
@@ -119,8 +120,11 @@ struct NodeEntry {
 
 struct NodeBlock {
   static constexpr size_t kSize = 1024;
-  static constexpr int kChunks = 24;          // chunk k holds kFirstChunk << k entries
+  // Chunk k holds kFirstChunk * 4^k entries: 12 chunks list 22 million records per node, in
+  // 96 bytes of pointers (most nodes list a few records: the pointers are most of a node).
+  static constexpr int kChunks = 12;
   static constexpr uint32_t kFirstChunk = 4;
+  static constexpr uint32_t chunk_size(uint32_t k) { return kFirstChunk << (2 * k); }
   std::atomic<uint32_t> child[kSize][8];      // node index + 1; 0 = none
   std::atomic<uint32_t> count[kSize];         // record slots reserved in this node
   std::atomic<NodeEntry*> chunk[kSize][kChunks];
@@ -192,11 +196,13 @@ class Octree {
   uint32_t root_ = 0;
 };
 
-// Chunk k of a node's list covers slots [kFirst * (2^k - 1), kFirst * (2^(k+1) - 1)).
+// Chunk k of a node's list covers slots from base(k) = 4 (4^k - 1) / 3 (kFirstChunk = 4), so
+// the chunk of `slot` is the largest k with 4^(k+1) <= 3 slot + 4.
 inline void chunk_of_slot(uint32_t slot, int& chunk, uint32_t& offset) {
-  const uint32_t scaled = slot / NodeBlock::kFirstChunk + 1;
-  chunk = 31 - __builtin_clz(scaled);
-  offset = slot - NodeBlock::kFirstChunk * ((1u << chunk) - 1);
+  static_assert(NodeBlock::kFirstChunk == 4, "the formula below assumes chunks of 4 * 4^k");
+  const uint64_t scaled = 3 * uint64_t(slot) + 4;
+  chunk = (63 - __builtin_clzll(scaled)) / 2 - 1;
+  offset = slot - uint32_t(4 * ((uint64_t(1) << (2 * chunk)) - 1) / 3);
 }
 
 template <class F>
@@ -206,7 +212,7 @@ void Octree::for_each_entry(uint32_t node, F&& f) const {
   // relaxed: entries beyond what is published read as 0 below and are skipped anyway.
   const uint32_t count = b.count[i].load(std::memory_order_relaxed);
   for (uint32_t base = 0, k = 0; base < count && k < uint32_t(NodeBlock::kChunks); ++k) {
-    const uint32_t size = NodeBlock::kFirstChunk << k;
+    const uint32_t size = NodeBlock::chunk_size(k);
     // acquire: pairs with the chunk's installing CAS, so its zeroed entries are visible.
     const NodeEntry* chunk = b.chunk[i][k].load(std::memory_order_acquire);
     if (chunk) {

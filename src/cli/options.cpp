@@ -89,6 +89,7 @@ void add_render_options(CLI::App& render, Options& o) {
   render.add_option("--video", o.video, "encode the frames to a video with ffmpeg");
   render.add_option("--cache-in", o.cache_in, "start from a saved irradiance cache");
   render.add_option("--cache-out", o.cache_out, "save the irradiance cache after the last frame");
+  render.add_option("--record-rays", o.record_rays, "log every ray cast (for perf/raylimit)");
   render.add_option("--tile", o.tile, "tile size in pixels (default " + std::to_string(kDefaultTile) + ")")
       ->check(int_in(1, 4096));
   render.add_option("--cache-mb", o.cache_mb, "irradiance cache memory cap in MiB (default " + std::to_string(kDefaultCacheMiB) + ")")

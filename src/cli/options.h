@@ -27,7 +27,7 @@ struct Options {
   std::optional<uint32_t> seed;
   int frames = 1;
   bool orbit = false;
-  std::string video, cache_in, cache_out;
+  std::string video, cache_in, cache_out, record_rays;
 };
 
 // The "render" subcommand's options, bound to `o`.

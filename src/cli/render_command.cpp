@@ -49,6 +49,7 @@ void check_output_files(const Options& o) {
       fail("--stats " + o.stats + ": same file as the output image");
   }
   if (!o.cache_out.empty()) with_context("--cache-out", [&] { check_writable_file(o.cache_out); });
+  if (!o.record_rays.empty()) with_context("--record-rays", [&] { check_writable_file(o.record_rays); });
   if (!o.video.empty() && std::system("command -v ffmpeg >/dev/null 2>&1") != 0)
     fail("--video " + o.video + ": ffmpeg is not installed (apt-get install ffmpeg, or ./setup.sh --extras)");
 }
@@ -169,9 +170,12 @@ int run_render(const Options& o) {
     if (!o.quiet) std::cerr << "icrender: loaded " << loaded << " records from " << o.cache_in << "\n";
   }
 
+  RayLog ray_log;
+  if (!o.record_rays.empty()) renderer.set_ray_log(&ray_log);
   FramesOutput out;
   RemoveImagesUnlessDone cleanup{&out.written};
   render_frames(o, desc, renderer, stats, out);
+  if (!o.record_rays.empty()) with_context("--record-rays", [&] { ray_log.write(o.record_rays); });
   if (!o.cache_out.empty()) with_context("--cache-out", [&] { save_cache(o.cache_out, renderer.cache()->global(), fingerprint); });
   if (!o.video.empty()) encode_video(o, out.written);
   if (!o.stats.empty()) write_run_stats(o, stats, out);

@@ -36,6 +36,8 @@ class Renderer {
   void set_camera(const CameraDesc& camera);
   IrradianceCache* cache() { return cache_.get(); }
   const Accel& accel() const { return *accel_; }
+  // While set, every ray of the renders is also logged (--record-rays; perf/raylimit).
+  void set_ray_log(RayLog* log) { accel_->set_ray_log(log); }
   const Lights& lights() const { return *lights_; }
   const Camera& camera() const { return *camera_; }
   const RenderSettings& settings() const { return settings_; }
