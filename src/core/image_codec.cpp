@@ -4,12 +4,12 @@
 #include "core/image_codec.h"
 
 #include <dlfcn.h>
-#include <sys/resource.h>
-#include <sys/syscall.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <vector>
+
+#include <tbb/task_group.h>
 
 #include "core/error.h"
 
@@ -62,8 +62,13 @@ const ImageCodec& image_codec() {
 }
 
 ImageCodecPreload::ImageCodecPreload() {
+  // oneTBB dlopens its allocator and thread-pool server (libtbbmalloc, libirml) at first use.
+  // dlopen calls run one at a time (the loader's lock), so TBB's would wait behind the module's
+  // load (about 0.45 s): have TBB load them first.
+  tbb::task_group warm_up;
+  warm_up.run([] {});
+  warm_up.wait();
   loading_ = std::thread([] {
-    setpriority(PRIO_PROCESS, pid_t(syscall(SYS_gettid)), 19);  // this thread only (Linux); best effort
     try {
       image_codec();
     } catch (const InputError&) {

@@ -4,11 +4,13 @@
  * OpenImageIO brings 260 shared libraries whose loading and relocation cost about 0.45 s per
  * process. The executable therefore does not link it: the codec (src/oiio, built as the
  * module libicrender_oiio.so) is dlopen'ed the first time an image is read or written, and
- * ImageCodecPreload starts that load early, in a thread of its own at the lowest scheduling
- * priority (nice 19), so that it runs on whatever core the scene loading and the render leave
- * idle and never slows them down. It is a dedicated thread, not a TBB task: the rendering
- * threads must not inherit its priority. --version, --help and refusals of bad options never
- * load the module.
+ * ImageCodecPreload starts that load early, in a thread of its own (not a TBB task: the render
+ * arena caps TBB's workers at the render's thread count, and a task would wait for a free
+ * one), so that it overlaps the scene loading and the render. It runs at normal priority: at
+ * nice 19 it starved on a busy machine while holding the loader's lock, and whoever needed an
+ * image then waited seconds. oneTBB is started before it (see the constructor): the loader's
+ * lock is one for all dlopen calls. --version, --help and refusals of bad options never load
+ * the module.
  *
  * The module is looked for beside the running executable, then in the build folder it was
  * built in. A missing or broken module is an InputError naming the path tried.
@@ -52,7 +54,7 @@ struct ImageCodec {
 // The codec, loading the module on the first call (thread-safe; later calls are free).
 const ImageCodec& image_codec();
 
-// Starts loading the module in a low-priority thread; the destructor waits for it.
+// Starts loading the module in a thread of its own; the destructor waits for it.
 class ImageCodecPreload {
  public:
   ImageCodecPreload();
