@@ -33,6 +33,7 @@
 #include "scene/assets.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "tool_main.h"
 
 namespace {
 using namespace icr;
@@ -120,7 +121,6 @@ int run(const Options& o) {
 
 int main(int argc, char** argv) {
   CLI::App app{"icrender-lockstep: cache variants timed side by side, frame by frame"};
-  app.failure_message([](const CLI::App*, const CLI::Error& e) { return "icrender-lockstep: error: " + one_line(e.what()) + "\n"; });
   Options o;
   app.add_option("scene", o.scene, "scene file (JSON)")->required();
   app.add_option("--json", o.json, "per-variant, per-frame statistics (JSON)")->required();
@@ -132,17 +132,5 @@ int main(int argc, char** argv) {
   app.add_option("--height", o.height, "image height in pixels")->check(CLI::Range(1, 16384));
   app.add_option("--spp", o.spp, "camera samples per pixel")->check(CLI::Range(1, 65536));
   app.add_option("--assets", o.assets, "folder searched for meshes (repeatable)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  }
-  try {
-    return run(o);
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "icrender-lockstep: error: %s\n", one_line(e.what()).c_str());
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "icrender-lockstep: error: %s\n", one_line(e.what()).c_str());
-  }
-  return 1;
+  return icr::perf::tool_main(app, "icrender-lockstep", argc, argv, [&] { return run(o); });
 }

@@ -25,6 +25,7 @@
 #include "accel/ray_log.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "tool_main.h"
 #include "render/stats.h"
 #include "scene/assets.h"
 #include "scene/scene.h"
@@ -150,7 +151,6 @@ int run(const Options& o) {
 
 int main(int argc, char** argv) {
   CLI::App app{"icrender-raylimit: a render's rays through Embree alone, single and streamed"};
-  app.failure_message([](const CLI::App*, const CLI::Error& e) { return "icrender-raylimit: error: " + one_line(e.what()) + "\n"; });
   Options o;
   app.add_option("scene", o.scene, "scene file (JSON) the rays were recorded in")->required();
   app.add_option("rays", o.rays, "ray log (icrender render --record-rays)")->required();
@@ -158,15 +158,5 @@ int main(int argc, char** argv) {
   app.add_option("--threads", o.threads, "threads")->check(CLI::Range(1, 4096));
   app.add_option("--repeat", o.repeat, "runs of each form; the best counts")->check(CLI::Range(1, 100));
   app.add_option("--assets", o.assets, "folder searched for meshes (repeatable)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  }
-  try {
-    return run(o);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "icrender-raylimit: error: %s\n", one_line(e.what()).c_str());
-  }
-  return 1;
+  return icr::perf::tool_main(app, "icrender-raylimit", argc, argv, [&] { return run(o); });
 }
