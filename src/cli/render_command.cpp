@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <thread>
 
 #include <sys/resource.h>
 #include <unistd.h>
@@ -155,7 +156,7 @@ int run_render(const Options& o) {
   check_combinations(o, desc, variant);
   // Textures and the output image need the image module: load it while the meshes load (not
   // before: a refused scene file or option costs no module load).
-  const ImageCodecPreload image_module;
+  ImageCodecPreload image_module;
   const Scene scene = load_scene(desc);
   RenderStats stats;
   stats.load_s = seconds_since(t0);
@@ -170,6 +171,14 @@ int run_render(const Options& o) {
     if (!o.quiet) std::cerr << "icrender: loaded " << loaded << " records from " << o.cache_in << "\n";
   }
 
+  // A render of as many threads as cores would share them with the module's load (measured:
+  // render_s 0.67 s instead of 0.50 on Cornell at 2 threads): let the load finish first. It has
+  // overlapped the scene loading; with a core to spare it overlaps the render as well.
+  if (o.threads >= int(std::thread::hardware_concurrency())) {
+    const auto t_wait = std::chrono::steady_clock::now();
+    image_module.finish();
+    stats.module_wait_s = seconds_since(t_wait);
+  }
   RayLog ray_log;
   if (!o.record_rays.empty()) renderer.set_ray_log(&ray_log);
   FramesOutput out;

@@ -77,6 +77,10 @@ ImageCodecPreload::ImageCodecPreload() {
   });
 }
 
-ImageCodecPreload::~ImageCodecPreload() { loading_.join(); }
+void ImageCodecPreload::finish() {
+  if (loading_.joinable()) loading_.join();
+}
+
+ImageCodecPreload::~ImageCodecPreload() { finish(); }
 
 }  // namespace icr

@@ -6,7 +6,8 @@
  * module libicrender_oiio.so) is dlopen'ed the first time an image is read or written, and
  * ImageCodecPreload starts that load early, in a thread of its own (not a TBB task: the render
  * arena caps TBB's workers at the render's thread count, and a task would wait for a free
- * one), so that it overlaps the scene loading and the render. It runs at normal priority: at
+ * one), so that it overlaps the scene loading (and the render, when the caller leaves a core
+ * free; otherwise the caller calls finish() before rendering). It runs at normal priority: at
  * nice 19 it starved on a busy machine while holding the loader's lock, and whoever needed an
  * image then waited seconds. oneTBB is started before it (see the constructor): the loader's
  * lock is one for all dlopen calls. --version, --help and refusals of bad options never load
@@ -54,11 +55,12 @@ struct ImageCodec {
 // The codec, loading the module on the first call (thread-safe; later calls are free).
 const ImageCodec& image_codec();
 
-// Starts loading the module in a thread of its own; the destructor waits for it.
+// Starts loading the module in a thread of its own; finish() and the destructor wait for it.
 class ImageCodecPreload {
  public:
   ImageCodecPreload();
   ~ImageCodecPreload();
+  void finish();
   ImageCodecPreload(const ImageCodecPreload&) = delete;
   ImageCodecPreload& operator=(const ImageCodecPreload&) = delete;
 

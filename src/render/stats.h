@@ -16,6 +16,7 @@ namespace icr {
 
 struct RenderStats {
   double load_s = 0, accel_s = 0, overture_s = 0, render_s = 0, write_s = 0;
+  double module_wait_s = 0;    // waiting for the image module's load before a render of all cores
   double render_cpu_s = 0;     // process CPU seconds during render_s: render_cpu_s / render_s = cores kept busy
   ThreadStats totals;          // summed over threads
   CacheStats cache;
