@@ -6,13 +6,12 @@
 #include <algorithm>
 #include <chrono>
 
+#include "core/clock.h"
 #include "tasks/cache_insert.h"
 #include "tasks/irradiance_evaluate.h"
 
 namespace icr {
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 // What a timed interval costs beyond the work inside it (the tail of one clock read and the
 // head of the next: about 30 ns on this host's kvm-clock, a fifth of a lookup): the smallest
@@ -39,7 +38,7 @@ Vec3 cached_indirect(const PassContext& pass, const SurfacePoint& sp, uint32_t l
   ++stats.lookups;
   const bool found = pass.cache->lookup(sp.p, sp.ns, level, e);
   if (timed) {
-    const double seconds = std::chrono::duration<double>(Clock::now() - start).count() - clock_overhead_seconds();
+    const double seconds = seconds_since(start) - clock_overhead_seconds();
     stats.interpolate_seconds += 16 * std::max(0.0, seconds);
   }
   if (found) {
@@ -56,7 +55,7 @@ Vec3 cached_indirect(const PassContext& pass, const SurfacePoint& sp, uint32_t l
   record.level = level;
   cache_insert(pass, record);
   ++stats.records_created;  // still this thread: the evaluation ran isolated
-  stats.record_seconds += std::chrono::duration<double>(Clock::now() - record_start).count();
+  stats.record_seconds += seconds_since(record_start);
   return record.irradiance;
 }
 

@@ -4,13 +4,14 @@
  * captured (file descriptors 1 and 2 go to a temporary file for the call). A command costs
  * no process start-up, so tables of command lines run in milliseconds; tests of the exit code
  * and stream contract of the real executable use run_cli (support.h) for a few rows instead.
- * Arguments are split at spaces (no quoting).
+ * Arguments come as a list, or as one string split at spaces (no quoting).
  */
 #pragma once
 #include <cstdio>
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <unistd.h>
@@ -20,10 +21,8 @@
 
 namespace icr::test {
 
-inline CliResult run_cli_in_process(const std::string& args) {
-  std::vector<std::string> words = {"icrender"};
-  std::istringstream in(args);
-  for (std::string word; in >> word;) words.push_back(word);
+inline CliResult run_cli_in_process(std::vector<std::string> words) {
+  words.insert(words.begin(), "icrender");
   std::vector<char*> argv;
   for (std::string& w : words) argv.push_back(w.data());
   argv.push_back(nullptr);
@@ -49,6 +48,13 @@ inline CliResult run_cli_in_process(const std::string& args) {
   for (size_t n; (n = std::fread(buffer, 1, sizeof buffer, capture)) > 0;) result.output.append(buffer, n);
   std::fclose(capture);
   return result;
+}
+
+inline CliResult run_cli_in_process(const std::string& args) {
+  std::vector<std::string> words;
+  std::istringstream in(args);
+  for (std::string word; in >> word;) words.push_back(word);
+  return run_cli_in_process(std::move(words));
 }
 
 }  // namespace icr::test

@@ -34,7 +34,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/cli.h"
+#include "cli_support.h"
 #include "film/image_io.h"
 #include "support.h"
 
@@ -44,13 +44,10 @@ namespace {
 const std::filesystem::path kCornell = test::source_dir() / "scenes" / "cornell.json";
 
 int icrender(const std::vector<std::string>& args) {
-  std::vector<std::string> all = {"icrender", "render", kCornell.string(), "--width", "96", "--height", "64",
+  std::vector<std::string> all = {"render", kCornell.string(), "--width", "96", "--height", "64",
                                   "--spp", "1", "--threads", "1", "--quiet"};
   all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& a : all) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  return cli::run_command_line(int(all.size()), argv.data());
+  return test::run_cli_in_process(all).exit_code;
 }
 
 nlohmann::json read_json(const std::filesystem::path& path) {

@@ -21,15 +21,12 @@ size_t RayLog::size() const {
 }
 
 void RayLog::write(const std::filesystem::path& path) const {
-  write_file_atomically(path, [&](const std::filesystem::path& temporary) {
-    std::ofstream out(temporary, std::ios::binary);
+  write_stream_atomically(path, [&](std::ostream& out) {
     const uint64_t count = size();
     out.write(kMagic, sizeof kMagic);
     out.write(reinterpret_cast<const char*>(&count), sizeof count);
     for (const auto& rays : rays_)
       out.write(reinterpret_cast<const char*>(rays.data()), std::streamsize(rays.size() * sizeof(LoggedRay)));
-    out.close();
-    if (!out) fail(path.string() + ": cannot write");
   });
 }
 

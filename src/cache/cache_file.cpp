@@ -75,11 +75,8 @@ void save_cache(const std::filesystem::path& path, const Octree& records, uint64
   std::memcpy(out.data() + count_at, &count, sizeof count);
   put(out, fnv1a(out.data(), out.size()));
 
-  write_file_atomically(path, [&](const std::filesystem::path& temporary) {
-    std::ofstream file(temporary, std::ios::binary);
+  write_stream_atomically(path, [&](std::ostream& file) {
     file.write(reinterpret_cast<const char*>(out.data()), std::streamsize(out.size()));
-    file.close();
-    if (!file) fail(path.string() + ": cannot write");
   });
 }
 

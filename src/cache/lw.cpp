@@ -4,12 +4,12 @@
  * local caches into the global one, serially, between frames, and empties them. Within a
  * frame threads share nothing they compute, so LW computes more records than WF.
  */
-#include <chrono>
 #include <memory>
 
 #include <tbb/enumerable_thread_specific.h>
 
 #include "cache/cache.h"
+#include "core/clock.h"
 
 namespace icr {
 namespace {
@@ -34,7 +34,7 @@ class LwCache final : public IrradianceCache {
     ++local.records_total;
   }
   void end_frame() override {
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = Clock::now();
     peak_local_bytes_ = std::max(peak_local_bytes_, local_bytes());
     for (Local& local : locals_) {
       if (!local.tree) continue;
@@ -42,7 +42,7 @@ class LwCache final : public IrradianceCache {
       merged_ += local.tree->records_reserved();
       local.tree.reset();
     }
-    merge_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    merge_seconds_ += seconds_since(start);
   }
   const Octree& global() const override { return *global_; }
   CacheStats stats() const override {

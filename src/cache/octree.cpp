@@ -25,7 +25,8 @@ NodeBlock::~NodeBlock() {
 }
 
 Octree::Octree(Vec3 lo, Vec3 hi, size_t max_bytes, float accuracy)
-    // Records take most of the memory; nodes are few (typically one per several records).
+    // Records take most of the memory. Nodes are a quarter: a record is listed in about four,
+    // and most nodes are shared by many records (sparse records of tiny radii fill it first).
     : records_(blocks_for(max_bytes - max_bytes / 4, sizeof(RecordBlock))),
       nodes_(blocks_for(max_bytes / 4, sizeof(NodeBlock))),
       accuracy_(accuracy) {

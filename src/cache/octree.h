@@ -12,8 +12,8 @@
  * has radius r (= a * R_i) is listed in every node of one depth that its sphere's bounding
  * box overlaps: the deepest depth whose nodes' half size is at least r (so 1 to 8 nodes; one
  * level deeper lists it in up to 27, which tests fewer entries per lookup but took three times
- * the memory, measured). A lookup then needs only the one path of nodes that contain the point: every record whose
- * sphere reaches the point is listed on that path exactly once. One of a record's entries, the
+ * the memory, measured). A lookup then needs only the one path of nodes that contain the
+ * point: every record whose sphere reaches the point is listed on that path exactly once. One of a record's entries, the
  * one on the path of its own position, is its home: walks over all records use home entries.
  *
  * Wait-free protocol (no loop retries, a bounded number of atomic steps per node):

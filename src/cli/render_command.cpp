@@ -7,7 +7,6 @@
  */
 #include "cli/render_command.h"
 
-#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -18,6 +17,7 @@
 
 #include "cache/cache_file.h"
 #include "core/atomic_file.h"
+#include "core/clock.h"
 #include "core/error.h"
 #include "core/image_codec.h"
 #include "film/image_io.h"
@@ -29,10 +29,6 @@
 namespace icr::cli {
 namespace {
 namespace fs = std::filesystem;
-
-double seconds_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
 
 double peak_rss_mb() {
   rusage usage{};
@@ -113,7 +109,7 @@ void render_frames(const Options& o, const SceneDesc& desc, Renderer& renderer, 
     if (moving) renderer.set_camera(camera_for_frame(desc, f, o.frames, o.orbit));
     RenderStats frame;
     out.last = renderer.render_frame(frame);
-    const auto t_write = std::chrono::steady_clock::now();
+    const auto t_write = Clock::now();
     const auto path = frame_path(o.output, f, o.frames);
     with_context("-o", [&] { write_image(path, out.last); });
     out.written.push_back(path);
@@ -148,7 +144,7 @@ struct RemoveImagesUnlessDone {
 }  // namespace
 
 int run_render(const Options& o) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = Clock::now();
   check_output_files(o);
   const CacheVariant variant = with_context("--cache:", [&] { return parse_cache_variant(o.cache); });
   SceneDesc desc = load_scene_desc(o.scene, AssetPaths(o.assets));
@@ -175,7 +171,7 @@ int run_render(const Options& o) {
   // render_s 0.67 s instead of 0.50 on Cornell at 2 threads): let the load finish first. It has
   // overlapped the scene loading; with a core to spare it overlaps the render as well.
   if (o.threads >= int(std::thread::hardware_concurrency())) {
-    const auto t_wait = std::chrono::steady_clock::now();
+    const auto t_wait = Clock::now();
     image_module.finish();
     stats.module_wait_s = seconds_since(t_wait);
   }

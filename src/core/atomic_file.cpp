@@ -5,6 +5,8 @@
 
 #include <unistd.h>
 
+#include <fstream>
+
 #include "core/error.h"
 
 namespace icr {
@@ -44,6 +46,15 @@ void write_file_atomically(const fs::path& path, const std::function<void(const 
   fs::rename(temporary.path, path, ec);
   if (ec) fail(path.string() + ": cannot rename the finished file into place");
   temporary.keep = true;
+}
+
+void write_stream_atomically(const fs::path& path, const std::function<void(std::ostream&)>& write) {
+  write_file_atomically(path, [&](const fs::path& temporary) {
+    std::ofstream out(temporary, std::ios::binary);
+    write(out);
+    out.close();
+    if (!out) fail(path.string() + ": cannot write");
+  });
 }
 
 }  // namespace icr

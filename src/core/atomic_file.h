@@ -10,6 +10,7 @@
 #pragma once
 #include <filesystem>
 #include <functional>
+#include <ostream>
 
 namespace icr {
 
@@ -21,5 +22,9 @@ void check_writable_file(const std::filesystem::path& path);
 // throws, or the rename fails, the temporary is removed and nothing is left behind.
 void write_file_atomically(const std::filesystem::path& path,
                            const std::function<void(const std::filesystem::path& temporary)>& write);
+
+// The same for writers of a stream: write(out) fills the temporary file, opened in binary;
+// a stream that fails is "PATH: cannot write".
+void write_stream_atomically(const std::filesystem::path& path, const std::function<void(std::ostream& out)>& write);
 
 }  // namespace icr

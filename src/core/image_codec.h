@@ -43,7 +43,6 @@ class ImageReader {
 struct ImageCodec {
   static constexpr int kVersion = 1;
   int version = kVersion;
-  const char* library_version = "";
   // Null with `error` set when the file cannot be opened as an image.
   std::unique_ptr<ImageReader> (*open)(const std::string& path, std::string& error) = nullptr;
   // Writes RGB floats (`width * height * 3`), as 8-bit (sRGB-encoded by the caller) when

@@ -20,19 +20,23 @@ std::string lower_extension(const fs::path& path) {
   return ext;
 }
 
-}  // namespace
-
-void check_output_path(const fs::path& path) {
+// The extension in lower case, once it is known to name a format icrender writes.
+std::string image_format(const fs::path& path) {
   const std::string ext = lower_extension(path);
   if (ext != ".exr" && ext != ".hdr" && ext != ".png")
     fail(path.string() + ": unsupported image format '" + ext + "' (expected .exr, .hdr or .png)");
+  return ext;
+}
+
+}  // namespace
+
+void check_output_path(const fs::path& path) {
+  image_format(path);
   check_writable_file(path);
 }
 
 void write_image(const fs::path& path, const Film& film) {
-  check_output_path(path);
-  const std::string ext = lower_extension(path);
-  const bool png = ext == ".png";
+  const bool png = image_format(path) == ".png";  // the folder is checked by write_file_atomically
   std::vector<float> data(film.pixels.size() * 3);
   for (size_t i = 0; i < film.pixels.size(); ++i)
     for (int c = 0; c < 3; ++c) {

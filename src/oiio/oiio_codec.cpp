@@ -59,7 +59,6 @@ bool write_rgb(const std::string& path, int width, int height, const float* rgb,
 
 const ImageCodec kCodec = [] {
   ImageCodec c;
-  c.library_version = OIIO_VERSION_STRING;
   c.open = open_image;
   c.write_rgb = write_rgb;
   return c;

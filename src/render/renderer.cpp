@@ -3,22 +3,18 @@
  */
 #include "render/renderer.h"
 
-#include <chrono>
 #include <ctime>
 
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
+#include "core/clock.h"
 #include "core/progress.h"
 #include "tasks/task_graph.h"
 
 namespace icr {
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
 
 // CPU seconds of all this process's threads so far: over a wall interval, how many cores were busy.
 double process_cpu_seconds() {
@@ -33,7 +29,7 @@ constexpr int kOvertureStride = 4;
 
 Renderer::Renderer(const Scene& scene, const SceneDesc& desc, const RenderOptions& options)
     : scene_(scene), settings_(desc.render), options_(options) {
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = Clock::now();
   accel_ = std::make_unique<Accel>(scene);
   accel_seconds_ = seconds_since(start);
   lights_ = std::make_unique<Lights>(scene, *accel_, desc.sun, desc.sky);
@@ -76,7 +72,7 @@ Film Renderer::render_frame_in_arena(RenderStats& stats) {
 
   double overture_seconds = 0;
   if (cache_ && settings.overture && settings.bounces > 0) {
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = Clock::now();
     PassContext overture = final_pass;
     overture.film = nullptr;
     overture.stride = kOvertureStride;
@@ -84,7 +80,7 @@ Film Renderer::render_frame_in_arena(RenderStats& stats) {
     run_pass(overture);
     overture_seconds = seconds_since(start);
   }
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = Clock::now();
   run_pass(final_pass);
   if (cache_) cache_->end_frame();
   stats.overture_s += overture_seconds;

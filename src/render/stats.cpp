@@ -3,7 +3,6 @@
  */
 #include "render/stats.h"
 
-#include <fstream>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -71,12 +70,7 @@ nlohmann::json stats_to_json(const RenderStats& s) {
 }
 
 void write_stats(const std::filesystem::path& path, const nlohmann::json& stats) {
-  write_file_atomically(path, [&](const std::filesystem::path& temporary) {
-    std::ofstream out(temporary);
-    out << stats.dump(2) << "\n";
-    out.close();
-    if (!out) fail(path.string() + ": cannot write");
-  });
+  write_stream_atomically(path, [&](std::ostream& out) { out << stats.dump(2) << "\n"; });
 }
 
 }  // namespace icr
