@@ -8,7 +8,9 @@
   `scene_available()` (mesh files resolved like the renderer does).
 - Rendering: `render()` (one `icrender render` with --stats; returns the stats JSON plus the
   process's CPU and wall seconds), `interleaved()` (configurations rendered round by round in a
-  rotating order), `round_ratios()`, `lockstep()` (build/perf/icrender-lockstep).
+  rotating order), `round_ratios()`, `lockstep()` (an animation's variants frame by frame in
+  build/perf/icrender-lockstep), `lockstep_stills()` (still images round by round in that tool),
+  `still_configs()` (table1's configurations), `best_ratio()`.
 - Images: `compare()` and `image_stats()`, both through build/perf/icrender-compare
   (perf/imgcompare.cpp): the RMSE of pixels clamped to [0, 1], optionally of differences of
   images, over a mask, against a reference K times larger.
@@ -251,6 +253,42 @@ def lockstep(scene, variants, threads, args, out_dir):
         s["_cores"] = s["render_cpu_s"] / s["render_s"] if s["render_s"] > 0 else 0.0
         stats[v] = s
     return stats
+
+
+def still_configs(threads, variants=("lck", "lw", "wf")):
+    """Table 1's configurations: "tra-1", then VARIANT-T for each variant and thread count."""
+    return ["tra-1"] + ["%s-%d" % (v, t) for v in variants for t in threads]
+
+
+def lockstep_stills(scene, configs, rounds, args, out_dir, progress=True):
+    """Still images in lockstep (icrender-lockstep --stills, perf/lockstep.cpp): one process loads
+    the scene once and runs `rounds` rounds; in each, every configuration of `configs` (names
+    "VARIANT-THREADS", e.g. "tra-1", "wf-2") renders the still once from an empty cache, in an
+    order that rotates from round to round. Returns {config: [icrender's --stats JSON of each
+    round]}, shaped like interleaved()'s (so round_ratios() applies), each with "_cores": the
+    render's CPU seconds over its render seconds. progress: the tool's line per render goes to
+    stderr. Raises RenderError on failure."""
+    require_tool(LOCKSTEP)
+    out = os.path.join(out_dir, "stills.json")
+    cmd = [LOCKSTEP, os.path.join(ROOT, scene), "--stills", "--json", out, "--rounds", str(rounds),
+           "--configs", ",".join(configs)] + list(args)
+    result = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=None if progress else subprocess.PIPE, text=True,
+                            cwd=ROOT)
+    if result.returncode != 0:
+        raise RenderError("perf: %s failed (exit %d)%s" % (" ".join(cmd), result.returncode,
+                                                           ": " + result.stderr.strip() if result.stderr else ""))
+    with open(out) as f:
+        j = json.load(f)
+    for runs in j["configs"].values():
+        for s in runs:
+            s["_cores"] = s["phases"]["render_cpu_s"] / s["render_s"] if s["render_s"] > 0 else 0.0
+    return j["configs"]
+
+
+def best_ratio(results, numerator, denominator, key="render_s"):
+    """The ratio of the fastest `key` of each configuration (best of N): interference only ever
+    slows a render down, so each one's fastest render is the closest to its own cost."""
+    return min(s[key] for s in results[numerator]) / min(s[key] for s in results[denominator])
 
 
 def interleaved(scene, configs, runs, extra=(), fatal=True, progress=None):

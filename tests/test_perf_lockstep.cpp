@@ -1,13 +1,15 @@
 /*
- * test_perf_lockstep.cpp: the lockstep animation benchmark (perf/lockstep.cpp) renders what
- * icrender renders. perf/animation's FPS comparisons rest on it, so a lockstep render that
- * drifted from the CLI's (another camera path, a cache that does not live on, a variant mixed
- * up with another) would make them meaningless.
+ * test_perf_lockstep.cpp: the lockstep benchmark (perf/lockstep.cpp) renders what icrender
+ * renders. perf/animation's FPS comparisons and perf/table1's and perf/speedup's speed-ups rest
+ * on it, so a lockstep render that drifted from the CLI's (another camera path, a cache that does
+ * not live on between frames or does between stills, a variant mixed up with another) would make
+ * them meaningless.
  *
  * At one thread every variant is deterministic and computes the same records as icrender's WF
- * (LW's own thread sees its local records; LCK's lock is uncontended), so per frame the records
- * created and the lookups must equal the CLI's exactly; so must a variant's second copy (an A/A
- * run, "wf-2"). Bad options get one error line.
+ * (LW's own thread sees its local records; LCK's lock is uncontended), so per frame (orbits) and
+ * per round (stills, each from an empty cache) the records created and the lookups must equal
+ * the CLI's exactly; so must a configuration's second copy (an A/A run, "wf-2", "wf-1-2"). Bad
+ * options get one error line.
  */
 #include <gtest/gtest.h>
 
@@ -60,11 +62,53 @@ TEST(Lockstep, EveryVariantRendersTheCliFramesAtOneThread) {
   }
 }
 
+// Stills: every configuration at 1 thread, two rounds, against one CLI still of the same size.
+TEST(Lockstep, EveryStillRendersTheCliStillAtOneThread) {
+  const std::string scene = (source_dir() / "scenes" / "cornell.json").string();
+  const std::string size = " --width 24 --height 16";
+  TempDir dir;
+  const auto stats = dir.path() / "cli.json";
+  const CliResult cli = run_cli("render " + scene + " -o " + (dir.path() / "s.exr").string() + size +
+                                " --threads 1 --cache wf --quiet --stats " + stats.string());
+  ASSERT_EQ(cli.exit_code, 0) << cli.output;
+  const auto out = dir.path() / "stills.json";
+  const CliResult lock =
+      run_lockstep(scene + size + " --stills --rounds 2 --configs tra-1,lck-1,lw-1,wf-1,wf-1 --json " + out.string());
+  ASSERT_EQ(lock.exit_code, 0) << lock.output;
+
+  const nlohmann::json expected = read_json(stats);
+  const nlohmann::json got = read_json(out);
+  ASSERT_GT(expected["records"].get<uint64_t>(), 0u);
+  ASSERT_EQ(got["orders"].size(), 2u);
+  EXPECT_EQ(got["orders"][0][0], "tra-1");  // rotating: round 2 starts with the second
+  EXPECT_EQ(got["orders"][1][0], "lck-1");
+  for (const char* c : {"tra-1", "lck-1", "lw-1", "wf-1", "wf-1-2"}) {
+    SCOPED_TRACE(c);
+    const nlohmann::json& rounds = got["configs"][c];
+    ASSERT_EQ(rounds.size(), 2u);
+    for (const nlohmann::json& s : rounds) {
+      SCOPED_TRACE("round " + std::to_string(s["round"].get<int>()));
+      EXPECT_EQ(s["variant"], std::string(c).substr(0, std::string(c).find('-')));
+      EXPECT_EQ(s["threads"], 1);
+      EXPECT_EQ(s["cache"]["records_created"], expected["cache"]["records_created"]);
+      EXPECT_EQ(s["records"], expected["records"]);  // an empty cache each round
+      EXPECT_EQ(s["lookups"], expected["lookups"]);
+      EXPECT_EQ(s["rays"]["total"], expected["rays"]["total"]);
+      EXPECT_EQ(s["records_lost"], 0);
+      EXPECT_GT(s["render_s"].get<double>(), 0.0);
+    }
+  }
+}
+
 TEST(Lockstep, BadOptionsGetOneErrorLine) {
   TempDir dir;
   const std::string json = " --json " + (dir.path() / "out.json").string();
   for (const std::string& args : {kScene + kArgs + " --variants wf,xx" + json, kScene + kArgs + " --variants wf,," + json,
                                   kScene + " --threads 2 --variants tra" + json,
+                                  kScene + " --stills --configs tra-2" + json, kScene + " --stills --configs wf-0" + json,
+                                  kScene + " --stills --configs wf" + json, kScene + " --stills --configs xx-1" + json,
+                                  kScene + " --stills --configs wf-2x" + json, kScene + " --stills" + json,
+                                  kScene + " --stills --configs wf-1 --frames 3" + json, kScene + " --rounds 2" + json,
                                   (dir.path() / "missing.json").string() + json}) {
     SCOPED_TRACE(args);
     const CliResult r = run_lockstep(args);
