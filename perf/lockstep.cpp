@@ -218,7 +218,9 @@ int main(int argc, char** argv) {
   auto* threads = app.add_option("--threads", o.threads, "TBB threads per render")->check(CLI::Range(1, 4096));
   auto* frames = app.add_option("--frames", o.frames, "frames; every variant's cache lives on between them")->check(CLI::Range(1, 100000));
   auto* orbit = app.add_flag("--orbit", o.orbit, "a 360-degree orbit of the eye around the look-at point");
-  app.add_option("--configs", o.configs, "--stills: comma-separated VARIANT-THREADS, e.g. tra-1,wf-2")->needs(stills);
+  auto* configs = app.add_option("--configs", o.configs, "--stills: comma-separated VARIANT-THREADS, e.g. tra-1,wf-2");
+  configs->needs(stills);
+  stills->needs(configs);
   app.add_option("--rounds", o.rounds, "--stills: rounds; each configuration renders once a round")
       ->check(CLI::Range(1, 10000))->needs(stills);
   for (auto* animation_only : {variants, threads, frames, orbit}) stills->excludes(animation_only);
@@ -226,8 +228,5 @@ int main(int argc, char** argv) {
   app.add_option("--height", o.height, "image height in pixels")->check(CLI::Range(1, 16384));
   app.add_option("--spp", o.spp, "camera samples per pixel")->check(CLI::Range(1, 65536));
   app.add_option("--assets", o.assets, "folder searched for meshes (repeatable)");
-  return icr::perf::tool_main(app, "icrender-lockstep", argc, argv, [&] {
-    if (o.stills && o.configs.empty()) icr::fail("--stills: --configs is required");
-    return run(o);
-  });
+  return icr::perf::tool_main(app, "icrender-lockstep", argc, argv, [&] { return run(o); });
 }
