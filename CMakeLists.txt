@@ -69,7 +69,7 @@ set_target_properties(icrender_oiio PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIREC
 
 icr_part(scene DEPENDS core LIBS tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json
   SOURCES src/scene/assets.cpp src/scene/camera.cpp src/scene/texture.cpp src/scene/mesh.cpp
-          src/scene/scene_desc.cpp src/scene/scene.cpp)
+          src/scene/scene_desc.cpp src/scene/scene.cpp src/scene/bsdf.cpp)
 target_compile_definitions(icr_scene PRIVATE ICRENDER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 icr_part(accel DEPENDS core scene LIBS embree TBB::tbb SOURCES src/accel/accel.cpp src/accel/ray_log.cpp)
 icr_part(light DEPENDS core scene accel SOURCES src/light/lights.cpp)
@@ -80,7 +80,7 @@ icr_part(gi DEPENDS core scene accel light cache SOURCES src/gi/record_compute.c
 icr_part(film DEPENDS core SOURCES src/film/film.cpp src/film/image_io.cpp)
 icr_part(tasks DIR tasks DEPENDS core scene accel light cache gi film LIBS TBB::tbb
   SOURCES tasks/tile_trace.cpp tasks/cached_indirect.cpp tasks/irradiance_evaluate.cpp tasks/cache_insert.cpp
-          tasks/task_graph.cpp)
+          tasks/task_graph.cpp tasks/camera_path.cpp)
 icr_part(render DEPENDS core scene accel light cache gi film tasks LIBS TBB::tbb nlohmann_json::nlohmann_json
   SOURCES src/render/renderer.cpp src/render/animation.cpp src/render/stats.cpp)
 

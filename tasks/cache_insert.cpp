@@ -3,9 +3,11 @@
  */
 #include "tasks/cache_insert.h"
 
+#include <algorithm>
+
 namespace icr {
 
-float clamp_record_radius(const PassContext& pass, Record& r) {
+float clamp_record_radius(const PassContext& pass, Record& r, float chain_length) {
   const RenderSettings& s = pass.shading.settings;
   float radius = r.radius;
   const Vec3 grad(luminance({r.trans_grad[0].x, r.trans_grad[1].x, r.trans_grad[2].x}),
@@ -13,7 +15,8 @@ float clamp_record_radius(const PassContext& pass, Record& r) {
                   luminance({r.trans_grad[0].z, r.trans_grad[1].z, r.trans_grad[2].z}));
   const float grad_len = length(grad), e = luminance(r.irradiance);
   if (grad_len > 0 && e > 0) radius = std::min(radius, e / grad_len);
-  const float pixel = pass.shading.camera.pixel_footprint(r.position);
+  float pixel = pass.shading.camera.pixel_footprint(r.position);
+  if (chain_length > 0) pixel = std::max(pixel, pass.shading.camera.pixel_footprint_at(chain_length));
   const float influence = std::clamp(s.accuracy * radius, s.min_spacing_px * pixel, s.max_spacing_px * pixel);
   r.radius = influence / s.accuracy;
   // Where the image-space minimum made the radius larger than the gradient allows, shrink the
@@ -26,8 +29,8 @@ float clamp_record_radius(const PassContext& pass, Record& r) {
   return influence;
 }
 
-void cache_insert(const PassContext& pass, Record& record) {
-  clamp_record_radius(pass, record);
+void cache_insert(const PassContext& pass, Record& record, float chain_length) {
+  clamp_record_radius(pass, record, chain_length);
   if (!pass.shading.settings.gradients)
     for (int c = 0; c < 3; ++c) record.rot_grad[c] = record.trans_grad[c] = Vec3(0);
   pass.cache->insert(record);

@@ -14,7 +14,10 @@
 namespace icr {
 
 // Clamps record.radius in place and returns the influence radius a * R (world units).
-float clamp_record_radius(const PassContext& pass, Record& record);
-void cache_insert(const PassContext& pass, Record& record);
+// `chain_length` > 0: the record's point is seen through mirrors or glass, at that distance
+// along the camera path; its pixel footprint is then at least the one at that distance (its
+// depth along the view axis alone can be tiny or negative).
+float clamp_record_radius(const PassContext& pass, Record& record, float chain_length = 0);
+void cache_insert(const PassContext& pass, Record& record, float chain_length = 0);
 
 }  // namespace icr

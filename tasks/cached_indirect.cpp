@@ -31,7 +31,8 @@ double clock_overhead_seconds() {
 
 }  // namespace
 
-Vec3 cached_indirect(const PassContext& pass, const SurfacePoint& sp, uint32_t level, ThreadStats& stats) {
+Vec3 cached_indirect(const PassContext& pass, const SurfacePoint& sp, uint32_t level, ThreadStats& stats,
+                     float chain_length) {
   Vec3 e;
   const bool timed = (stats.lookups & 15) == 0;  // time 1 lookup in 16: clock reads cost more than a hit
   const auto start = timed ? Clock::now() : Clock::time_point();
@@ -53,7 +54,7 @@ Vec3 cached_indirect(const PassContext& pass, const SurfacePoint& sp, uint32_t l
   const bool deeper_bounces = int(level) + 1 < pass.shading.settings.bounces;
   Record record = evaluate_irradiance(pass, sp, level, deeper_bounces ? &deeper : nullptr);
   record.level = level;
-  cache_insert(pass, record);
+  cache_insert(pass, record, chain_length);
   ++stats.records_created;  // still this thread: the evaluation ran isolated
   stats.record_seconds += seconds_since(record_start);
   return record.irradiance;

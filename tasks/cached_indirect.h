@@ -9,7 +9,9 @@
 
 namespace icr {
 
-// `level` is the bounce level (0 at camera hits); `stats` is the calling thread's.
-Vec3 cached_indirect(const PassContext& pass, const SurfacePoint& sp, uint32_t level, ThreadStats& stats);
+// `level` is the bounce level (0 at camera hits); `stats` is the calling thread's;
+// `chain_length`: see cache_insert (camera hits seen through mirrors or glass).
+Vec3 cached_indirect(const PassContext& pass, const SurfacePoint& sp, uint32_t level, ThreadStats& stats,
+                     float chain_length = 0);
 
 }  // namespace icr

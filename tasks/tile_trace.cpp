@@ -6,6 +6,7 @@
 #include "core/rng.h"
 #include "core/sampling.h"
 #include "gi/path_tracer.h"
+#include "tasks/camera_path.h"
 #include "tasks/cached_indirect.h"
 
 namespace icr {
@@ -34,29 +35,27 @@ Vec3 shade_camera_sample(const PassContext& pass, int px, int py, int sample, Th
   float jx, jy;
   sample_2d(sample, spp, pixel_key, rng, jx, jy);
   const Vec3 dir = ctx.camera.direction(float(px) + jx, float(py) + jy);
-  Hit hit;
-  if (!ctx.accel.intersect(ctx.camera.eye(), dir, 1e30f, hit, RayKind::primary, stats.rays)) return ctx.lights.sky();
-  const SurfacePoint sp = make_surface(ctx.scene, hit, dir);
-  Vec3 radiance = ctx.lights.emitted(hit.tri, -dir);
-  if (max_component(sp.albedo) <= 0) return radiance;
-
-  Vec3 e(0);
   const int light_samples = s.light_samples;
   const int strata = spp * light_samples;
   const bool indirect_follows = s.bounces > 0 && s.gi != GiMode::none;
   const Lights::Sky sky = indirect_follows ? Lights::Sky::via_hemisphere : Lights::Sky::sampled;
-  for (int l = 0; l < light_samples; ++l) {
-    LightSample ls{};
-    sample_2d(sample * light_samples + l, strata, pixel_key ^ 0x9e3779b9u, rng, ls.u, ls.v);
-    ls.pick = rng.uniform();
-    e += ctx.lights.irradiance(sp.p, sp.ns, sp.ng, ls, stats.rays, sky);
-  }
-  e *= 1.0f / float(light_samples);
-  if (s.bounces > 0) {
-    if (s.gi == GiMode::ic) e += cached_indirect(pass, sp, 0, stats);
-    else if (s.gi == GiMode::path) e += path_indirect_irradiance(ctx, sp, s.bounces, rng, stats.rays);
-  }
-  return radiance + sp.albedo * e * (1.0f / kPi);
+  // E at each diffuse vertex of the camera path (camera_path.h).
+  const auto diffuse_irradiance = [&](const SurfacePoint& sp, float chain_length) {
+    Vec3 e(0);
+    for (int l = 0; l < light_samples; ++l) {
+      LightSample ls{};
+      sample_2d(sample * light_samples + l, strata, pixel_key ^ 0x9e3779b9u, rng, ls.u, ls.v);
+      ls.pick = rng.uniform();
+      e += ctx.lights.irradiance(sp.p, sp.ns, sp.ng, ls, stats.rays, sky);
+    }
+    e *= 1.0f / float(light_samples);
+    if (s.bounces > 0) {
+      if (s.gi == GiMode::ic) e += cached_indirect(pass, sp, 0, stats, chain_length);
+      else if (s.gi == GiMode::path) e += path_indirect_irradiance(ctx, sp, s.bounces, rng, stats.rays);
+    }
+    return e;
+  };
+  return camera_path_radiance(ctx, ctx.camera.eye(), dir, diffuse_irradiance, rng, stats.rays);
 }
 
 // Overture: only what the cache needs at a camera hit, nothing on film.

@@ -262,6 +262,22 @@ std::vector<Case> cases() {
       {"mtllib_is_folder", {{"m.obj", obj_with_material("lib.mtl", "white")}, {"lib.mtl", kFolder}}, "", "", "lib.mtl: material library is a folder"},
       {"usemtl_unknown", {{"m.obj", obj_with_material("m.mtl", "zzz")}, {"m.mtl", "newmtl white\nKd 0.8 0.8 0.8\n"}}, "", "", "m.obj: material [ 'zzz' ] not found"},
       {"mtl_nan_kd", {{"m.obj", obj_with_material("m.mtl", "white")}, {"m.mtl", "newmtl white\nKd nan 0.8 0.8\n"}}, "", "", "m.mtl: line 2: Kd: 'nan'"},
+      {"mtl_ni_zero", {{"m.obj", obj_with_material("m.mtl", "white")}, {"m.mtl", "newmtl white\nKd 0.1 0.1 0.1\nNi 0\nillum 7\n"}}, "", "",
+       "m.mtl: line 3: Ni: the index of refraction must be > 0, got 0 (material 'white')"},
+      {"mtl_ni_negative", {{"m.obj", obj_with_material("m.mtl", "white")}, {"m.mtl", "newmtl white\nNi -1.5\nillum 4\n"}}, "", "",
+       "m.mtl: line 2: Ni: the index of refraction must be > 0, got -1.5 (material 'white')"},
+      {"mtl_ni_nan", {{"m.obj", obj_with_material("m.mtl", "white")}, {"m.mtl", "newmtl white\nNi nan\nillum 7\n"}}, "", "",
+       "m.mtl: line 2: Ni: 'nan' is not a finite number (material 'white')"},
+      {"mtl_ni_inf", {{"m.obj", obj_with_material("m.mtl", "white")}, {"m.mtl", "newmtl white\nNi inf\n"}}, "", "",
+       "m.mtl: line 2: Ni: 'inf' is not a finite number (material 'white')"},
+      {"mtl_ks_text", {{"m.obj", obj_with_material("m.mtl", "white")}, {"m.mtl", "newmtl white\nKs shiny\n"}}, "", "",
+       "m.mtl: line 2: Ks: 'shiny' is not a number (material 'white')"},
+      {"mtl_ns_negative", {{"m.obj", obj_with_material("m.mtl", "white")}, {"m.mtl", "newmtl white\nKs 0.5 0.5 0.5\nNs -3\n"}}, "", "",
+       "m.mtl: line 3: Ns: the Phong exponent must be >= 0, got -3 (material 'white')"},
+      {"map_d_missing", {{"m.obj", obj_with_material("m.mtl", "white")}, {"m.mtl", "newmtl white\nKd 0.8 0.8 0.8\nmap_d holes.png\n"}}, "", "",
+       "texture not found in"},
+      {"map_d_not_an_image", {{"m.obj", obj_with_material("m.mtl", "white")}, {"m.mtl", "newmtl white\nKd 0.8 0.8 0.8\nmap_d bad.png\n"}, {"bad.png", garbage_bytes()}},
+       "", "", "m.obj: material 'white': map_d: cannot read texture"},
       {"texture_missing", {{"m.obj", obj_with_material("m.mtl", "white")}, {"m.mtl", "newmtl white\nKd 0.8 0.8 0.8\nmap_Kd nope.png\n"}}, "", "",
        "{d}/m.obj: texture not found in {d}: nope.png (material 'white')"},
       // Every missing texture in one message, grouped by OBJ, each with the materials naming it.
@@ -528,17 +544,37 @@ TEST(BadInputNotErrors, GoodLightsGiveNoWarning) {
 TEST(BadInputNotErrors, UnsupportedMtlTermsNameTheirMaterials) {
   TempDir dir;
   const std::string mtl =
-      "newmtl chrome\nKd 0.5 0.5 0.5\nKs 0.9 0.9 0.9\n"
-      "newmtl glass\nKd 0.1 0.1 0.1\nKs 1 1 1\nd 0.2\n"
-      "newmtl l1\nKd 0.2 0.6 0.2\nmap_d a.png\nnewmtl l2\nKd 0.2 0.6 0.2\nmap_d a.png\n"
-      "newmtl l3\nKd 0.2 0.6 0.2\nmap_d a.png\nnewmtl l4\nKd 0.2 0.6 0.2\nmap_d a.png\n";
+      "newmtl chrome\nKd 0.5 0.5 0.5\nKs 0.4 0.4 0.4\nmap_Ks a.png\n"
+      "newmtl glass\nKd 0.1 0.1 0.1\nKs 0.4 0.4 0.4\nmap_Ks a.png\nnorm a.png\n"
+      "newmtl l1\nKd 0.2 0.6 0.2\nmap_bump a.png\nnewmtl l2\nKd 0.2 0.6 0.2\nmap_bump a.png\n"
+      "newmtl l3\nKd 0.2 0.6 0.2\nmap_bump a.png\nnewmtl l4\nKd 0.2 0.6 0.2\nmap_bump a.png\n";
   write_files(dir, {{"scene.json", scene()}, {"m.obj", obj_with_material("m.mtl", "chrome")}, {"m.mtl", mtl}});
   const auto d = dir.path().string();
   const auto result = run_cli_in_process("render " + d + "/scene.json -o " + d + "/out.png");
   ASSERT_EQ(result.exit_code, 0) << result.output;
   EXPECT_EQ(lines_starting(result.output, "icrender: note: unsupported"),
-            std::vector<std::string>{"icrender: note: unsupported MTL terms ignored: m.obj: Ks (materials 'chrome', "
-                                     "'glass'), d (material 'glass'), map_d (materials 'l1', 'l2', 'l3' and 1 more)"})
+            std::vector<std::string>{"icrender: note: unsupported MTL terms ignored: m.obj: map_Ks (materials 'chrome', "
+                                     "'glass'), map_bump (materials 'l1', 'l2', 'l3' and 1 more), norm (material 'glass')"})
+      << result.output;
+}
+
+// An unknown illum is rendered as illum 2, and Kd + Ks above 1 is scaled down: one warning
+// line each per OBJ, naming the materials; the render goes on.
+TEST(BadInputNotErrors, UnknownIllumAndTooBrightMaterialsAreWarnedAbout) {
+  TempDir dir;
+  const std::string mtl =
+      "newmtl white\nKd 0.8 0.8 0.8\nillum 11\n"
+      "newmtl hot\nKd 0.7 0.7 0.7\nKs 0.6 0.2 0.2\nNs 20\nillum 2\n"
+      "newmtl odd\nKd 0.5 0.5 0.5\nillum 8\n";
+  write_files(dir, {{"scene.json", scene()}, {"m.obj", obj_with_material("m.mtl", "white")}, {"m.mtl", mtl}});
+  const auto d = dir.path().string();
+  const auto result = run_cli_in_process("render " + d + "/scene.json -o " + d + "/out.png");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_EQ(lines_starting(result.output, "icrender: warning: "),
+            (std::vector<std::string>{
+                "icrender: warning: " + d + "/scene.json: m.obj: Kd + Ks above 1, scaled down (material 'hot')",
+                "icrender: warning: " + d + "/scene.json: m.obj: unknown illum, treated as 2 (materials 'white' (illum 11), "
+                "'odd' (illum 8))"}))
       << result.output;
 }
 

@@ -7,10 +7,42 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/rng.h"
+
 namespace icr {
 namespace {
 
 bool valid_direction(Vec3 d) { return is_finite(d) && dot(d, d) > 1e-20f; }
+
+// A uniform number in [0, 1) from the triangle and the ray's origin and direction: a cut-out
+// of coverage d stops the same ray every time (images stay reproducible) and a fraction d of
+// rays overall.
+float cutout_threshold(uint32_t tri, const float (&ray)[6]) {
+  uint32_t h = hash_u32(tri ^ 0x7f4a7c15u);
+  for (float f : ray) {
+    uint32_t bits;
+    std::memcpy(&bits, &f, sizeof bits);
+    h = hash_combine(h, bits);
+  }
+  return float(h >> 8) * (1.0f / 16777216.0f);
+}
+
+// Embree's intersection and occlusion filter: a hit on a cut-out is dropped where the ray's
+// threshold is at or above the coverage there, so camera, shadow and hemisphere rays see it alike.
+void cutout_filter(const RTCFilterFunctionNArguments* args) {
+  const auto* scene = static_cast<const Scene*>(args->geometryUserPtr);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] != -1) continue;
+    const uint32_t tri = RTCHitN_primID(args->hit, args->N, i);
+    if (!scene->material(tri).cutout()) continue;
+    const float coverage = scene->alpha(tri, RTCHitN_u(args->hit, args->N, i), RTCHitN_v(args->hit, args->N, i));
+    if (coverage >= 1) continue;
+    const float ray[6] = {RTCRayN_org_x(args->ray, args->N, i), RTCRayN_org_y(args->ray, args->N, i),
+                          RTCRayN_org_z(args->ray, args->N, i), RTCRayN_dir_x(args->ray, args->N, i),
+                          RTCRayN_dir_y(args->ray, args->N, i), RTCRayN_dir_z(args->ray, args->N, i)};
+    if (!(coverage > cutout_threshold(tri, ray))) args->valid[i] = 0;
+  }
+}
 
 }  // namespace
 
@@ -33,6 +65,11 @@ Accel::Accel(const Scene& scene) : scene_(scene) {
                                                                    3 * sizeof(uint32_t), scene.triangle_count()));
   if (!triangles) fail_building(geom, "allocating the index buffer");
   std::memcpy(triangles, scene.indices.data(), scene.indices.size() * sizeof(uint32_t));
+  if (scene.has_cutouts()) {  // only then: a filter costs a call per candidate hit
+    rtcSetGeometryUserData(geom, const_cast<Scene*>(&scene));
+    rtcSetGeometryIntersectFilterFunction(geom, cutout_filter);
+    rtcSetGeometryOccludedFilterFunction(geom, cutout_filter);
+  }
   rtcCommitGeometry(geom);
   rtcAttachGeometry(rtc_scene_, geom);
   rtcReleaseGeometry(geom);

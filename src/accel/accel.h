@@ -1,7 +1,9 @@
 /*
  * accel.h: the Embree device and scene, built once from the Scene's triangle soup.
  * intersect() wraps rtcIntersect1, occluded() wraps rtcOccluded1. Rays with a non-finite
- * or zero direction are never handed to Embree (Debian's Embree asserts on them).
+ * or zero direction are never handed to Embree (Debian's Embree asserts on them). Materials
+ * with cut-outs (MTL d < 1, map_d) are seen through by every ray kind alike, through Embree's
+ * intersection and occlusion filter functions, installed only when the scene has some.
  */
 #pragma once
 #include <cstdint>

@@ -40,6 +40,12 @@ class Lights {
   size_t emitter_triangles() const { return emitters_.size(); }
   size_t light_count() const;  // quad lights + emissive mesh groups + sun + sky, for --stats
   Vec3 sky() const { return sky_; }
+  // Radiance that a ray escaping in unit direction `dir` sees: the sky, plus the sun's disc
+  // where `dir` falls in it (for rays after a specular event, which no light sample covers).
+  Vec3 escaped(Vec3 dir) const {
+    const bool sun = sun_.enabled && dot(dir, sun_.direction) >= sun_cos_max_;
+    return sun ? sky_ + sun_.radiance : sky_;
+  }
   // Emitted radiance seen from direction `toward_viewer` off triangle `tri` (one-sided).
   Vec3 emitted(uint32_t tri, Vec3 toward_viewer) const;
 

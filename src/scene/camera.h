@@ -28,6 +28,8 @@ class Camera {
   // World-space size of one pixel's footprint at the depth of `point` along the view axis:
   // 2 depth tan(fov / 2) / height.
   float pixel_footprint(Vec3 point) const;
+  // The same at `distance` along a ray from the eye (seen through mirrors and glass).
+  float pixel_footprint_at(float distance) const { return 2.0f * std::max(1e-6f, distance) * tan_half_ / float(height_); }
 
  private:
   Vec3 eye_, forward_, right_, up_;

@@ -37,14 +37,9 @@ void check_obj_warnings(const std::string& warnings, const std::string& obj) {
 using UnsupportedTerms = std::map<std::string, std::vector<std::string>>;
 
 void note_unsupported(const tinyobj::material_t& m, UnsupportedTerms& terms) {
-  auto nonzero = [](const float* v) { return v[0] != 0 || v[1] != 0 || v[2] != 0; };
   auto note = [&](const char* term) { terms[term].push_back(m.name); };
-  if (nonzero(m.specular)) note("Ks");
-  if (nonzero(m.transmittance)) note("Tf");
-  if (m.dissolve < 1.0f) note("d");
   if (!m.specular_texname.empty()) note("map_Ks");
   if (!m.bump_texname.empty()) note("map_bump");
-  if (!m.alpha_texname.empty()) note("map_d");
   if (!m.normal_texname.empty()) note("norm");
   if (!m.emissive_texname.empty()) note("map_Ke");
   if (!m.ambient_texname.empty()) note("map_Ka");
@@ -65,10 +60,10 @@ std::string describe_unsupported(const UnsupportedTerms& terms, const std::strin
 }
 
 int load_texture_once(Scene& scene, std::map<std::string, int>& cache, const std::filesystem::path& file,
-                      const std::string& referrer) {
-  const auto key = file.string();
+                      const std::string& referrer, Texture::Values values = Texture::Values::color) {
+  const auto key = file.string() + (values == Texture::Values::coverage ? "\n(coverage)" : "");
   if (auto it = cache.find(key); it != cache.end()) return it->second;
-  scene.textures.push_back(Texture::load(file, referrer));
+  scene.textures.push_back(Texture::load(file, referrer, values));
   return cache[key] = int(scene.textures.size() - 1);
 }
 
@@ -127,21 +122,47 @@ std::string read_text(const std::filesystem::path& file, const std::string& what
   return text.str();
 }
 
-// Kd and Ke, the terms the renderer uses, must be finite numbers (tinyobjloader reads "nan"
-// as 0 without a word).
-void precheck_mtl(const std::filesystem::path& file) {
+// The MTL terms that tinyobjloader gives a default of its own when absent (Ni 1, Ks 0, Tf 0,
+// where a dielectric's are Ni 1.5, Ks 1, Tf 1), per material name.
+struct WrittenTerms {
+  bool ni = false, ks = false, tf = false;
+};
+using MtlTermsWritten = std::map<std::string, WrittenTerms>;
+
+// The numeric terms the renderer uses must be finite numbers (tinyobjloader reads "nan" as 0
+// without a word): Kd and Ke 3 numbers, Ks and Tf 1 or 3, Ns, Ni, d, Tr and illum 1; Ni > 0,
+// Ns >= 0. Errors name the file, the line and the material. Notes which terms each material writes.
+void precheck_mtl(const std::filesystem::path& file, MtlTermsWritten& written) {
   std::error_code ec;
   if (std::filesystem::is_directory(file, ec)) fail(file.string() + ": material library is a folder");
   if (!std::filesystem::is_regular_file(file, ec)) return;  // tinyobjloader reports it missing
+  std::string material;
   for_each_line(read_text(file, "material library"), [&](size_t number, const std::vector<std::string>& t) {
-    if (t.empty() || (t[0] != "Kd" && t[0] != "Ke")) return;
-    const std::string where = file.string() + ": line " + std::to_string(number) + ": " + t[0];
-    if (t.size() != 4) fail(where + ": expected 3 numbers");
-    for (size_t i = 1; i < 4; ++i) {
-      const auto v = parse_number(t[i]);
-      if (!v) fail(where + ": '" + t[i] + "' is not a number");
-      if (!std::isfinite(*v)) fail(where + ": '" + t[i] + "' is not a finite number");
+    if (t.empty()) return;
+    if (t[0] == "newmtl") {
+      material = t.size() > 1 ? t[1] : "";
+      return;
     }
+    const bool triple = t[0] == "Kd" || t[0] == "Ke";
+    const bool one_or_three = t[0] == "Ks" || t[0] == "Tf";
+    const bool single = t[0] == "Ns" || t[0] == "Ni" || t[0] == "d" || t[0] == "Tr" || t[0] == "illum";
+    if (!triple && !one_or_three && !single) return;
+    const std::string where = file.string() + ": line " + std::to_string(number) + ": " + t[0];
+    const std::string of = " (material '" + material + "')";
+    if (triple && t.size() != 4) fail(where + ": expected 3 numbers" + of);
+    if (one_or_three && t.size() != 2 && t.size() != 4) fail(where + ": expected 1 or 3 numbers" + of);
+    if (single && t.size() != 2) fail(where + ": expected 1 number" + of);
+    for (size_t i = 1; i < t.size(); ++i) {
+      const auto v = parse_number(t[i]);
+      if (!v) fail(where + ": '" + t[i] + "' is not a number" + of);
+      if (!std::isfinite(*v)) fail(where + ": '" + t[i] + "' is not a finite number" + of);
+      if (t[0] == "Ni" && !(*v > 0)) fail(where + ": the index of refraction must be > 0, got " + t[i] + of);
+      if (t[0] == "Ns" && *v < 0) fail(where + ": the Phong exponent must be >= 0, got " + t[i] + of);
+    }
+    WrittenTerms& terms = written[material];
+    if (t[0] == "Ni") terms.ni = true;
+    if (t[0] == "Ks") terms.ks = true;
+    if (t[0] == "Tf") terms.tf = true;
   });
 }
 
@@ -149,7 +170,7 @@ void precheck_mtl(const std::filesystem::path& file) {
 // coordinate without complaint and drops faces of fewer than 3 vertices: vertex lines must hold
 // finite numbers, faces at least 3 indices in range, and the mesh at least one face. Errors
 // name the line.
-void precheck_obj(const std::filesystem::path& file, const std::string& obj) {
+void precheck_obj(const std::filesystem::path& file, const std::string& obj, MtlTermsWritten& written) {
   size_t vertices = 0, faces = 0;
   long long max_index = 0;
   size_t max_index_line = 0;
@@ -177,7 +198,7 @@ void precheck_obj(const std::filesystem::path& file, const std::string& obj) {
       }
       ++faces;
     } else if (t[0] == "mtllib") {
-      for (size_t i = 1; i < t.size(); ++i) precheck_mtl(file.parent_path() / t[i]);
+      for (size_t i = 1; i < t.size(); ++i) precheck_mtl(file.parent_path() / t[i], written);
     }
   });
   if (max_index > (long long)vertices)
@@ -188,12 +209,12 @@ void precheck_obj(const std::filesystem::path& file, const std::string& obj) {
 
 // tinyobjloader's reading of the OBJ after our pre-pass; malformed input and the warnings that
 // mean broken input are errors.
-tinyobj::ObjReader read_obj(const MeshDesc& mesh, const std::string& obj) {
+tinyobj::ObjReader read_obj(const MeshDesc& mesh, const std::string& obj, MtlTermsWritten& written) {
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
   config.vertex_color = false;
   config.mtl_search_path = mesh.path.parent_path().string();
-  precheck_obj(mesh.path, obj);
+  precheck_obj(mesh.path, obj, written);
   tinyobj::ObjReader reader;
   if (!reader.ParseFromFile(obj, config)) {
     std::string err = reader.Error();
@@ -237,13 +258,84 @@ int kd_texture(Scene& scene, std::map<std::string, int>& cache, const MeshDesc& 
   return load_texture_once(scene, cache, file, obj + ": material '" + m.name + "'");
 }
 
-// The MTL's materials (Kd, Ke and texture; unsupported terms noted), then one fallback material.
+// A material's map_d as a coverage texture, like kd_texture.
+int alpha_texture(Scene& scene, std::map<std::string, int>& cache, const MeshDesc& mesh, const tinyobj::material_t& m,
+                  const std::string& obj, std::vector<MissingTexture>& missing) {
+  if (m.alpha_texname.empty()) return -1;
+  const auto file = mesh.path.parent_path() / m.alpha_texname;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) {
+    missing.push_back({mesh.path, m.alpha_texname, m.name});
+    return -1;
+  }
+  return load_texture_once(scene, cache, file, obj + ": material '" + m.name + "': map_d", Texture::Values::coverage);
+}
+
+// Materials adjusted at load ("'name'", "'name' (illum 11)"), by what was adjusted: warned
+// about once per OBJ.
+using Adjustments = std::map<std::string, std::vector<std::string>>;
+
+SurfaceKind kind_of_illum(int illum, const std::string& name, Adjustments& adjusted) {
+  switch (illum) {
+    case 0: case 1: case 2: return SurfaceKind::diffuse;
+    case 3: case 5: return SurfaceKind::mirror;
+    case 4: case 6: case 7: case 9: return SurfaceKind::dielectric;
+    default:
+      adjusted["unknown illum, treated as 2"].push_back("'" + name + "' (illum " + std::to_string(illum) + ")");
+      return SurfaceKind::diffuse;
+  }
+}
+
+// Kind, Ks, Ns, Ni, Tf and d (bsdf.h); Kd + Ks (or Kd + Tf) above 1 in a channel is scaled
+// down to 0.999, keeping the two terms' ratio.
+void set_scattering(Material& mat, const tinyobj::material_t& m, const WrittenTerms& written, Adjustments& adjusted) {
+  mat.kind = kind_of_illum(m.illum, m.name, adjusted);
+  const bool dielectric = mat.kind == SurfaceKind::dielectric;
+  mat.ks = written.ks || !dielectric ? Vec3(m.specular[0], m.specular[1], m.specular[2]) : Vec3(1);
+  mat.tf = written.tf || !dielectric ? Vec3(m.transmittance[0], m.transmittance[1], m.transmittance[2]) : Vec3(1);
+  mat.ks = vmax(mat.ks, Vec3(0));
+  mat.tf = vmax(mat.tf, Vec3(0));
+  mat.phong_exponent = std::max(0.0f, m.shininess);
+  mat.ior = written.ni ? m.ior : 1.5f;
+  mat.alpha = dielectric ? 1.0f : std::clamp(m.dissolve, 0.0f, 1.0f);
+  bool scaled = false;
+  for (Vec3* other : {&mat.ks, &mat.tf}) {
+    if (other == &mat.tf && !dielectric) continue;
+    for (int c = 0; c < 3; ++c) {
+      float& kd = c == 0 ? mat.kd.x : c == 1 ? mat.kd.y : mat.kd.z;
+      float& k = c == 0 ? other->x : c == 1 ? other->y : other->z;
+      if (kd + k <= 1) continue;
+      const float scale = 0.999f / (kd + k);
+      kd *= scale;
+      k *= scale;
+      scaled = true;
+    }
+  }
+  if (scaled) adjusted[dielectric ? "Kd + Ks or Kd + Tf above 1, scaled down" : "Kd + Ks above 1, scaled down"]
+      .push_back("'" + m.name + "'");
+}
+
+// "m.obj: unknown illum, treated as 2 (material 'a' (illum 11))": one line per adjustment.
+void warn_adjustments(Scene& scene, const Adjustments& adjusted, const std::string& obj_name) {
+  constexpr size_t kNamed = 3;
+  for (const auto& [what, materials] : adjusted) {
+    std::string names;
+    for (size_t i = 0; i < std::min(materials.size(), kNamed); ++i) names += (i ? ", " : "") + materials[i];
+    if (materials.size() > kNamed) names += " and " + std::to_string(materials.size() - kNamed) + " more";
+    scene.report.warnings.push_back(obj_name + ": " + what + " (material" + (materials.size() > 1 ? "s " : " ") + names + ")");
+  }
+}
+
+// The MTL's materials (Kd, Ke, scattering and textures; unsupported terms noted), then one
+// fallback material.
 MaterialRange append_materials(Scene& scene, const MeshDesc& mesh, const std::vector<tinyobj::material_t>& materials,
-                               const std::string& obj, std::vector<MissingTexture>& missing) {
+                               const std::string& obj, const MtlTermsWritten& written,
+                               std::vector<MissingTexture>& missing) {
   MaterialRange range;
   range.base = uint32_t(scene.materials.size());
   range.count = materials.size();
   UnsupportedTerms unsupported;
+  Adjustments adjusted;
   std::map<std::string, int> texture_cache;
   for (const auto& m : materials) {
     Material mat;
@@ -255,6 +347,11 @@ MaterialRange append_materials(Scene& scene, const MeshDesc& mesh, const std::ve
       fail(obj + ": material '" + m.name + "' has a negative or non-finite Kd or Ke");
     mat.kd = vmin(mat.kd, Vec3(0.999f));  // energy conservation for the light transport
     mat.kd_texture = kd_texture(scene, texture_cache, mesh, m, obj, missing);
+    const auto terms = written.find(m.name);
+    set_scattering(mat, m, terms == written.end() ? WrittenTerms() : terms->second, adjusted);
+    if (!std::isfinite(mat.ior) || !(mat.ior > 0))
+      fail(obj + ": material '" + m.name + "': Ni must be a finite number > 0");  // precheck_mtl names the line
+    mat.alpha_texture = alpha_texture(scene, texture_cache, mesh, m, obj, missing);
     note_unsupported(m, unsupported);
     scene.materials.push_back(mat);
   }
@@ -265,6 +362,7 @@ MaterialRange append_materials(Scene& scene, const MeshDesc& mesh, const std::ve
   scene.materials.push_back(fallback);
   range.fallback = uint32_t(scene.materials.size() - 1);
   if (!unsupported.empty()) scene.report.unsupported.push_back(describe_unsupported(unsupported, mesh.path.filename().string()));
+  warn_adjustments(scene, adjusted, mesh.path.filename().string());
   return range;
 }
 
@@ -362,8 +460,9 @@ void append_faces(Scene& scene, const MeshDesc& mesh, const tinyobj::ObjReader& 
 
 void append_obj(Scene& scene, const MeshDesc& mesh, std::vector<MissingTexture>& missing) {
   const std::string obj = mesh.path.string();
-  const tinyobj::ObjReader reader = read_obj(mesh, obj);
-  const MaterialRange materials = append_materials(scene, mesh, reader.GetMaterials(), obj, missing);
+  MtlTermsWritten written;
+  const tinyobj::ObjReader reader = read_obj(mesh, obj, written);
+  const MaterialRange materials = append_materials(scene, mesh, reader.GetMaterials(), obj, written, missing);
   const uint32_t vertex_base = append_positions(scene, mesh, reader.GetAttrib(), obj);
   append_faces(scene, mesh, reader, vertex_base, materials, obj);
 }

@@ -3,6 +3,8 @@
  */
 #include "scene/scene.h"
 
+#include <algorithm>
+
 #include "core/error.h"
 #include "core/format.h"
 #include "core/hash.h"
@@ -97,6 +99,20 @@ Vec3 Scene::albedo(size_t tri, float b1, float b2, Texture::Detail detail) const
   return vmin(textures[size_t(m.kd_texture)].bilinear(u, v, detail), Vec3(0.999f));
 }
 
+float Scene::alpha(size_t tri, float b1, float b2) const {
+  const Material& m = material(tri);
+  if (m.alpha_texture < 0 || !tri_has_uv[tri]) return m.alpha;
+  const float* uv = &corner_uv[6 * tri];
+  const float b0 = 1 - b1 - b2;
+  const float u = b0 * uv[0] + b1 * uv[2] + b2 * uv[4];
+  const float v = b0 * uv[1] + b1 * uv[3] + b2 * uv[5];
+  return m.alpha * textures[size_t(m.alpha_texture)].bilinear(u, v).x;
+}
+
+bool Scene::has_cutouts() const {
+  return std::any_of(materials.begin(), materials.end(), [](const Material& m) { return m.cutout(); });
+}
+
 Vec3 Scene::geometric_normal(size_t tri) const {
   const Vec3 a = vertex(tri, 0), b = vertex(tri, 1), c = vertex(tri, 2);
   return normalize(cross(b - a, c - a));
@@ -118,7 +134,8 @@ Scene load_scene(const SceneDesc& desc) {
   const size_t mesh_vertices = scene.positions.size();
   for (size_t i = 0; i < desc.quad_lights.size(); ++i) append_quad_light(scene, desc.quad_lights[i], i);
   if (scene.triangle_count() == 0) fail(desc.file.string() + ": the scene has no triangles (every mesh is empty)");
-  scene.report.warnings = light_warnings(desc, scene, mesh_vertices);
+  const std::vector<std::string> lights = light_warnings(desc, scene, mesh_vertices);
+  scene.report.warnings.insert(scene.report.warnings.end(), lights.begin(), lights.end());
   return scene;
 }
 
@@ -128,6 +145,9 @@ uint64_t scene_fingerprint(const Scene& scene) {
   for (const Material& m : scene.materials) {
     h = fnv1a(&m.kd, sizeof(Vec3), h);
     h = fnv1a(&m.ke, sizeof(Vec3), h);
+    const float terms[] = {float(m.kind), m.ks.x, m.ks.y, m.ks.z, m.phong_exponent, m.ior,
+                           m.tf.x, m.tf.y, m.tf.z, m.alpha, float(m.alpha_texture)};
+    h = fnv1a(terms, sizeof terms, h);
   }
   return h;
 }

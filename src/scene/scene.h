@@ -9,17 +9,30 @@
 #include <vector>
 
 #include "core/math.h"
+#include "scene/bsdf.h"
 #include "scene/scene_desc.h"
 #include "scene/texture.h"
 
 namespace icr {
 
+// A material of the MTL (see scenes/README.md, "Materials"): a diffuse part Kd on every kind,
+// plus a Phong lobe (kind diffuse with Ks > 0), a mirror or a smooth dielectric (bsdf.h).
 struct Material {
   std::string name;
   Vec3 kd{0.5f, 0.5f, 0.5f};   // Lambertian albedo (linear)
   int kd_texture = -1;          // index into Scene::textures, or -1
   Vec3 ke{0, 0, 0};             // emitted radiance (front side only)
+  SurfaceKind kind = SurfaceKind::diffuse;
+  Vec3 ks{0, 0, 0};             // Phong lobe, mirror reflectance, or the dielectric's Fresnel scale
+  float phong_exponent = 0;     // Ns
+  float ior = 1.5f;             // Ni (dielectric)
+  Vec3 tf{1, 1, 1};             // the dielectric's transmission scale
+  float alpha = 1;              // d as the probability that a ray stops here (cut-outs)
+  int alpha_texture = -1;       // map_d: index into Scene::textures (its value in .x), or -1
   bool emissive() const { return ke.x > 0 || ke.y > 0 || ke.z > 0; }
+  bool glossy() const { return kind == SurfaceKind::diffuse && max_component(ks) > 0; }
+  bool specular() const { return kind != SurfaceKind::diffuse; }
+  bool cutout() const { return alpha < 1 || alpha_texture >= 0; }
 };
 
 struct LoadReport {
@@ -28,7 +41,8 @@ struct LoadReport {
   // them (up to 3 a term): "m.obj: Ks (materials 'chrome', 'glass'), d (material 'glass')".
   std::vector<std::string> unsupported;
   // Lights that cannot reach the scene, one line each, without the file: "sun: below the
-  // horizon: ...", "quad_lights[2]: emits away from all geometry (...)".
+  // horizon: ...", "quad_lights[2]: emits away from all geometry (...)"; and MTL materials
+  // adjusted at load (an unknown illum, Kd + Ks above 1), one line per OBJ and kind.
   std::vector<std::string> warnings;
 };
 
@@ -53,6 +67,10 @@ struct Scene {
   Vec3 albedo(size_t tri, float b1, float b2, Texture::Detail detail = Texture::Detail::full) const;
   Vec3 geometric_normal(size_t tri) const;  // unit, counter-clockwise winding
   Vec3 shading_normal(size_t tri, float b1, float b2) const;
+  const Material& material(size_t tri) const { return materials[tri_material[tri]]; }
+  // Coverage of a cut-out at a point: d times map_d's value there (1 for opaque materials).
+  float alpha(size_t tri, float b1, float b2) const;
+  bool has_cutouts() const;
 };
 
 // Loads every mesh of the description and adds its quad lights as emissive geometry, noting

@@ -17,7 +17,7 @@ constexpr size_t kMaxTexels = size_t(1) << 26;  // 8192 x 8192: 768 MiB as linea
 constexpr int kStripRows = 64;
 }  // namespace
 
-Texture Texture::load(const std::filesystem::path& path, const std::string& referrer) {
+Texture Texture::load(const std::filesystem::path& path, const std::string& referrer, Values values) {
   const std::string name = path.string();
   const ImageCodec& codec = image_codec();
   std::string error;
@@ -29,8 +29,10 @@ Texture Texture::load(const std::filesystem::path& path, const std::string& refe
       height > kMaxTextureSide || size_t(width) * size_t(height) > kMaxTexels)
     fail(referrer + ": texture " + name + " has an unusable size (" + std::to_string(width) + "x" +
          std::to_string(height) + ", " + std::to_string(input->channels()) + " channels)");
-  const int channels = std::min(input->channels(), 3);
-  const bool encoded = input->integer_encoded();
+  const bool coverage = values == Values::coverage;
+  const bool has_alpha = input->channels() == 2 || input->channels() >= 4;
+  const int channels = coverage ? (has_alpha ? std::min(input->channels(), 4) : 1) : std::min(input->channels(), 3);
+  const bool encoded = input->integer_encoded() && !coverage;
   Texture tex;
   tex.full_.width = width;
   tex.full_.height = height;
@@ -44,7 +46,7 @@ Texture Texture::load(const std::filesystem::path& path, const std::string& refe
     if (y0 == 0) tex.full_.pixels.reserve(size_t(width) * size_t(height));  // the data is there
     for (size_t i = 0; i < raw.size() / size_t(channels); ++i) {
       const float* p = &raw[i * size_t(channels)];
-      Vec3 c = channels >= 3 ? Vec3(p[0], p[1], p[2]) : Vec3(p[0]);
+      Vec3 c = coverage ? Vec3(p[channels - 1]) : channels >= 3 ? Vec3(p[0], p[1], p[2]) : Vec3(p[0]);
       if (encoded) c = {srgb_to_linear(c.x), srgb_to_linear(c.y), srgb_to_linear(c.z)};
       if (!is_finite(c)) c = Vec3(0);  // NaN or infinite texels in float images would poison the render
       tex.full_.pixels.push_back(vmax(c, Vec3(0)));

@@ -3,6 +3,8 @@
  * (core/image_codec.h: OpenImageIO).
  * 8- and 16-bit integer images (JPG, PNG, TIFF) are sRGB-decoded on load; float images are
  * taken as linear. Negative channels load as 0, and a texel with a non-finite channel as black.
+ * A coverage texture (map_d) holds one value per texel in every channel: the image's alpha
+ * where it has one (2 or 4 channels), else its first channel, as stored (not sRGB-decoded).
  * Lookups are bilinear with repeat wrapping; v = 0 is the bottom row (OBJ convention).
  * Besides the full image it keeps a box-filtered copy of at most kCoarseSide texels a side for
  * secondary rays: a record averages hundreds of hemisphere hits, so texel detail there is
@@ -19,7 +21,8 @@ namespace icr {
 class Texture {
  public:
   // Throws InputError naming `path` (and `referrer`) when the file cannot be read.
-  static Texture load(const std::filesystem::path& path, const std::string& referrer);
+  enum class Values { color, coverage };
+  static Texture load(const std::filesystem::path& path, const std::string& referrer, Values values = Values::color);
   enum class Detail { full, coarse };
   static constexpr int kCoarseSide = 64;
 

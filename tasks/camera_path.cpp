@@ -1,0 +1,58 @@
+/*
+ * camera_path.cpp: see camera_path.h.
+ */
+#include "tasks/camera_path.h"
+
+#include "scene/bsdf.h"
+
+namespace icr {
+namespace {
+
+// The next event of a specular chain at `sp` (material `m`, which is specular or glossy).
+SpecularEvent specular_event(const Material& m, const SurfacePoint& sp, const Hit& hit, Vec3 wo, Rng& rng) {
+  switch (m.kind) {
+    case SurfaceKind::mirror:
+      return mirror_event(wo, sp.ns, m.ks);
+    case SurfaceKind::dielectric: {
+      const bool entering = dot(hit.geometric_normal, wo) > 0;  // the side the winding normal faces is outside
+      return dielectric_event(wo, sp.ns, entering, m.ior, m.ks, m.tf, rng.uniform());
+    }
+    case SurfaceKind::diffuse:
+      break;
+  }
+  const PhongLobe lobe{m.ks, m.phong_exponent};
+  const float u = rng.uniform(), v = rng.uniform();
+  SpecularEvent event;
+  event.wi = lobe.sample(sp.ns, wo, u, v);
+  event.weight = lobe.weight(sp.ns, event.wi);
+  return event;
+}
+
+}  // namespace
+
+Vec3 camera_path_radiance(const ShadingContext& ctx, Vec3 origin, Vec3 dir, const DiffuseIrradiance& diffuse_irradiance,
+                          Rng& rng, RayCounts& counts) {
+  Vec3 radiance(0), throughput(1);
+  float travelled = 0;
+  for (int events = 0;; ++events) {
+    Hit hit;
+    if (!ctx.accel.intersect(origin, dir, 1e30f, hit, RayKind::primary, counts))
+      return radiance + throughput * (events == 0 ? ctx.lights.sky() : ctx.lights.escaped(dir));
+    travelled += hit.t;
+    const SurfacePoint sp = make_surface(ctx.scene, hit, dir);
+    radiance += throughput * ctx.lights.emitted(hit.tri, -dir);
+    if (max_component(sp.albedo) > 0)
+      radiance += throughput * sp.albedo * diffuse_irradiance(sp, events == 0 ? 0.0f : travelled) * (1.0f / kPi);
+    const Material& m = ctx.scene.material(hit.tri);
+    if ((!m.specular() && !m.glossy()) || events == kMaxSpecularEvents) return radiance;
+    const SpecularEvent event = specular_event(m, sp, hit, -dir, rng);
+    // A direction on the wrong side of the geometric surface (where the shading normal tilts
+    // it there) carries nothing: the surface would block it.
+    if ((dot(event.wi, sp.ng) < 0) != event.transmitted || max_component(event.weight) <= 0) return radiance;
+    throughput = throughput * event.weight;
+    origin = ctx.accel.offset_origin(sp.p, sp.ng, event.wi);
+    dir = event.wi;
+  }
+}
+
+}  // namespace icr
