@@ -14,4 +14,9 @@ threads=$(nproc)
   --threads "$threads" --quiet
 "$bin" render "$here/tests/data/cornell-original-small.json" -o "$out/cornell-original-small-path.exr" \
   --gi path --spp 4096 --seed 7 --threads "$threads" --quiet
+# Mirrors, glass and glossy lobes (the same transport, camera_path.h): test_irradiance_cache.
+"$bin" render "$here/tests/data/cornell-glossy-small.json" -o "$out/cornell-glossy-small-path.exr" \
+  --gi path --spp 4096 --seed 7 --threads "$threads" --quiet
+"$bin" render "$here/tests/data/cornell-sphere-small.json" -o "$out/cornell-sphere-small-path.exr" \
+  --gi path --spp 4096 --seed 7 --threads "$threads" --quiet
 echo "references written to $out"

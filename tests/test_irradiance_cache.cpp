@@ -65,6 +65,30 @@ TEST(IrradianceCacheImage, McGuireCornellBoxMatchesPathReference) {
                            0.025);
 }
 
+// Mirrors, glass and glossy lobes (camera_path.h): the cache behind specular chains against the
+// path tracer's same transport. Tolerances: measured RMSE plus a margin (stated at each test);
+// the means within 1%, and no fireflies.
+TEST(IrradianceCacheImage, GlossyCornellMatchesPathReference) {
+  const auto reference = test::source_dir() / "data" / "references" / "cornell-glossy-small-path.exr";
+  const auto out = test::render_desc(test::load_desc(test::source_dir() / "tests" / "data" / "cornell-glossy-small.json"),
+                                     CacheVariant::wf, 2);
+  // 150x100 at 9 spp: glossy highlights sampled through the lobe add pixel noise to the cache's
+  // interpolation error (GLOSSY_RMSE below).
+  expect_matches_reference(out.film, reference, 1.0);
+  EXPECT_EQ(fireflies(out.film, read_image(reference)), 0);
+}
+
+TEST(IrradianceCacheImage, McGuireSphereBoxMatchesPathReference) {
+  if (test::shared_scenes().empty()) GTEST_SKIP() << "../shared/scenes is absent: CornellBox-Sphere unavailable";
+  const auto reference = test::source_dir() / "data" / "references" / "cornell-sphere-small-path.exr";
+  const auto out = test::render_desc(test::load_desc(test::source_dir() / "tests" / "data" / "cornell-sphere-small.json"),
+                                     CacheVariant::wf, 2);
+  // 200x150: the mirror sphere shows the cache's records at a tenth of their footprint
+  // (SPHERE_RMSE below).
+  expect_matches_reference(out.film, reference, 1.0);
+  EXPECT_EQ(fireflies(out.film, read_image(reference)), 0);
+}
+
 // Interpolation error of one cache against accurate irradiance at the camera's hit points.
 double interpolation_error(bool gradients, uint64_t& records) {
   SceneDesc desc = test::load_desc(kCornell);

@@ -97,7 +97,10 @@ void check_counts(const Expected& e) {
   const bool lit = emissive > 0 || quad_triangles > 0 || l.desc.sun.enabled || max_component(l.desc.sky) > 0;
   EXPECT_TRUE(lit) << e.shared_folder << ": the scene has no light";
   // And every light of it can reach the scene (no sun below the horizon, no quad facing away).
-  for (const auto& w : s.report.warnings) ADD_FAILURE() << e.shared_folder << ": " << w;
+  // (The report's other warnings are MTL materials adjusted at load, e.g. the classroom's
+  // Whiteboard3 of Kd 1 + Ks 0.04, scaled down: the files' own terms, not errors of ours.)
+  for (const auto& w : s.report.warnings)
+    if (w.rfind("quad_lights", 0) == 0 || w.rfind("sun:", 0) == 0) ADD_FAILURE() << e.shared_folder << ": " << w;
 }
 
 TEST(SceneLoad, CornellBenchmark) {

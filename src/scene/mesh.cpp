@@ -287,7 +287,8 @@ SurfaceKind kind_of_illum(int illum, const std::string& name, Adjustments& adjus
 }
 
 // Kind, Ks, Ns, Ni, Tf and d (bsdf.h); Kd + Ks (or Kd + Tf) above 1 in a channel is scaled
-// down to 0.999, keeping the two terms' ratio.
+// down to 0.999, keeping the two terms' ratio; a map_Kd is clamped to 0.999 - Ks instead
+// (mat.kd_texture must be set).
 void set_scattering(Material& mat, const tinyobj::material_t& m, const WrittenTerms& written, Adjustments& adjusted) {
   mat.kind = kind_of_illum(m.illum, m.name, adjusted);
   const bool dielectric = mat.kind == SurfaceKind::dielectric;
@@ -298,6 +299,9 @@ void set_scattering(Material& mat, const tinyobj::material_t& m, const WrittenTe
   mat.phong_exponent = std::max(0.0f, m.shininess);
   mat.ior = written.ni ? m.ior : 1.5f;
   mat.alpha = dielectric ? 1.0f : std::clamp(m.dissolve, 0.0f, 1.0f);
+  const Vec3 other_max = dielectric ? vmax(mat.ks, mat.tf) : mat.ks;
+  mat.kd_texture_limit = vmax(Vec3(0), Vec3(0.999f) - vmin(other_max, Vec3(0.999f)));
+  if (mat.kd_texture >= 0) return;  // the texture replaces Kd and is clamped to kd_texture_limit
   bool scaled = false;
   for (Vec3* other : {&mat.ks, &mat.tf}) {
     if (other == &mat.tf && !dielectric) continue;

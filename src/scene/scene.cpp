@@ -96,7 +96,7 @@ Vec3 Scene::albedo(size_t tri, float b1, float b2, Texture::Detail detail) const
   const float b0 = 1 - b1 - b2;
   const float u = b0 * uv[0] + b1 * uv[2] + b2 * uv[4];
   const float v = b0 * uv[1] + b1 * uv[3] + b2 * uv[5];
-  return vmin(textures[size_t(m.kd_texture)].bilinear(u, v, detail), Vec3(0.999f));
+  return vmin(textures[size_t(m.kd_texture)].bilinear(u, v, detail), m.kd_texture_limit);
 }
 
 float Scene::alpha(size_t tri, float b1, float b2) const {

@@ -29,6 +29,7 @@ struct Material {
   Vec3 tf{1, 1, 1};             // the dielectric's transmission scale
   float alpha = 1;              // d as the probability that a ray stops here (cut-outs)
   int alpha_texture = -1;       // map_d: index into Scene::textures (its value in .x), or -1
+  Vec3 kd_texture_limit{0.999f, 0.999f, 0.999f};  // map_Kd is clamped to it: Kd + Ks stays below 1
   bool emissive() const { return ke.x > 0 || ke.y > 0 || ke.z > 0; }
   bool glossy() const { return kind == SurfaceKind::diffuse && max_component(ks) > 0; }
   bool specular() const { return kind != SurfaceKind::diffuse; }
