@@ -78,7 +78,9 @@ TEST(PhongLobe, AlbedoIsKsAtNormalIncidenceAndBelowElsewhere) {
     const Albedo normal = phong_albedo(lobe, kUp);
     EXPECT_NEAR(normal.sampled, 0.6, 0.003) << "Ns " << exponent;      // closed form: ks (N+2)/(N+1) E[cos] = ks
     // Uniform samples of a narrow lobe scatter: the independent check only where it is broad.
-    if (exponent < 50) EXPECT_NEAR(normal.integrated, 0.6, 0.01) << "Ns " << exponent;
+    if (exponent < 50) {
+      EXPECT_NEAR(normal.integrated, 0.6, 0.01) << "Ns " << exponent;
+    }
     double previous = normal.sampled;
     for (float degrees : {30.0f, 60.0f, 85.0f}) {
       const Albedo oblique = phong_albedo(lobe, at_angle(degrees));

@@ -72,9 +72,9 @@ TEST(IrradianceCacheImage, GlossyCornellMatchesPathReference) {
   const auto reference = test::source_dir() / "data" / "references" / "cornell-glossy-small-path.exr";
   const auto out = test::render_desc(test::load_desc(test::source_dir() / "tests" / "data" / "cornell-glossy-small.json"),
                                      CacheVariant::wf, 2);
-  // 150x100 at 9 spp: glossy highlights sampled through the lobe add pixel noise to the cache's
-  // interpolation error (GLOSSY_RMSE below).
-  expect_matches_reference(out.film, reference, 1.0);
+  // 150x100 at 9 spp: measured 0.0033 (glossy highlights sampled through the lobe add pixel
+  // noise to the cache's interpolation error); the mean within 1% holds the mirror block's share.
+  expect_matches_reference(out.film, reference, 0.005);
   EXPECT_EQ(fireflies(out.film, read_image(reference)), 0);
 }
 
@@ -83,9 +83,8 @@ TEST(IrradianceCacheImage, McGuireSphereBoxMatchesPathReference) {
   const auto reference = test::source_dir() / "data" / "references" / "cornell-sphere-small-path.exr";
   const auto out = test::render_desc(test::load_desc(test::source_dir() / "tests" / "data" / "cornell-sphere-small.json"),
                                      CacheVariant::wf, 2);
-  // 200x150: the mirror sphere shows the cache's records at a tenth of their footprint
-  // (SPHERE_RMSE below).
-  expect_matches_reference(out.film, reference, 1.0);
+  // 200x150: measured 0.0116, most of it edge noise as in the original box (0.018 there).
+  expect_matches_reference(out.film, reference, 0.016);
   EXPECT_EQ(fireflies(out.film, read_image(reference)), 0);
 }
 

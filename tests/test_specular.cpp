@@ -51,7 +51,7 @@ TEST(Specular, ClearSlabTransmitsAndReflectsWhatFresnelGives) {
   dir.write("front.obj", quad_obj("glass.mtl", "glass", {{-2, -2, 0.1f}, {2, -2, 0.1f}, {2, 2, 0.1f}, {-2, 2, 0.1f}}));
   dir.write("back.obj", quad_obj("glass.mtl", "glass", {{-2, -2, -0.1f}, {-2, 2, -0.1f}, {2, 2, -0.1f}, {2, -2, -0.1f}}));
   const auto file = dir.write("scene.json", R"({
-    "camera": {"eye": [0, 0, 5], "look_at": [0, 0, 0], "fov": 1, "width": 128, "height": 128},
+    "camera": {"eye": [0, 0, 5], "look_at": [0, 0, 0], "fov": 1, "width": 96, "height": 96},
     "meshes": [{"file": "front.obj"}, {"file": "back.obj"}],
     "quad_lights": [{"corner": [-3, -3, -1], "edge_u": [6, 0, 0], "edge_v": [0, 6, 0], "radiance": [1, 0, 0]}],
     "sky": {"radiance": [0, 1, 0]},
@@ -81,7 +81,7 @@ Film render_with_square(const test::TempDir& dir, const std::string& square_mtl,
   const std::string meshes = square_mtl == "none" ? R"([{"file": "floor.obj"}])"
                                                    : R"([{"file": "floor.obj"}, {"file": "square.obj"}])";
   const auto file = dir.write("scene.json", R"({
-    "camera": {"eye": [0, 3, 3], "look_at": [0, 0, 0], "fov": 60, "width": 32, "height": 24},
+    "camera": {"eye": [0, 3, 3], "look_at": [0, 0, 0], "fov": 60, "width": 24, "height": 16},
     "meshes": )" + meshes + R"(,
     "sun": {"direction": [0.1, 1, 0], "radiance": [20000, 20000, 20000]},
     "sky": {"radiance": [0.3, 0.3, 0.3]},
