@@ -31,7 +31,11 @@ SpecularEvent specular_event(const Material& m, const SurfacePoint& sp, const Hi
 }  // namespace
 
 Vec3 camera_path_radiance(const ShadingContext& ctx, Vec3 origin, Vec3 dir, const DiffuseIrradiance& diffuse_irradiance,
-                          Rng& rng, RayCounts& counts) {
+                          uint32_t events_key, RayCounts& counts) {
+  // The events' own stream: a --gi none render of the same seed takes the same chains as
+  // --gi ic or path (whose indirect estimates draw from `rng`), so that their difference is the
+  // indirect part alone (perf/ic_vs_path).
+  Rng events_rng(events_key, 0x5bec, 0xc4a1);
   Vec3 radiance(0), throughput(1);
   float travelled = 0;
   for (int events = 0;; ++events) {
@@ -45,7 +49,7 @@ Vec3 camera_path_radiance(const ShadingContext& ctx, Vec3 origin, Vec3 dir, cons
       radiance += throughput * sp.albedo * diffuse_irradiance(sp, events == 0 ? 0.0f : travelled) * (1.0f / kPi);
     const Material& m = ctx.scene.material(hit.tri);
     if ((!m.specular() && !m.glossy()) || events == kMaxSpecularEvents) return radiance;
-    const SpecularEvent event = specular_event(m, sp, hit, -dir, rng);
+    const SpecularEvent event = specular_event(m, sp, hit, -dir, events_rng);
     // A direction on the wrong side of the geometric surface (where the shading normal tilts
     // it there) carries nothing: the surface would block it.
     if ((dot(event.wi, sp.ng) < 0) != event.transmitted || max_component(event.weight) <= 0) return radiance;

@@ -37,9 +37,10 @@ class DiffuseIrradiance {
   Vec3 (*call_)(const void*, const SurfacePoint&, float);
 };
 
-// Radiance along the camera ray from `origin` in unit direction `dir`; `rng` chooses the
-// specular events. Every ray of the chain is counted as a primary ray.
+// Radiance along the camera ray from `origin` in unit direction `dir`; the specular events
+// draw from a stream of their own keyed by `events_key` (one per camera sample), not from the
+// estimates' stream. Every ray of the chain is counted as a primary ray.
 Vec3 camera_path_radiance(const ShadingContext& ctx, Vec3 origin, Vec3 dir, const DiffuseIrradiance& diffuse_irradiance,
-                          Rng& rng, RayCounts& counts);
+                          uint32_t events_key, RayCounts& counts);
 
 }  // namespace icr

@@ -55,7 +55,8 @@ Vec3 shade_camera_sample(const PassContext& pass, int px, int py, int sample, Th
     }
     return e;
   };
-  return camera_path_radiance(ctx, ctx.camera.eye(), dir, diffuse_irradiance, rng, stats.rays);
+  const uint32_t events_key = hash_combine(hash_combine(pixel_key, uint32_t(sample)), s.seed);
+  return camera_path_radiance(ctx, ctx.camera.eye(), dir, diffuse_irradiance, events_key, stats.rays);
 }
 
 // Overture: only what the cache needs at a camera hit, nothing on film.

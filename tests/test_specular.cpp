@@ -1,6 +1,7 @@
 /*
  * test_specular.cpp: mirrors, glass and cut-outs in whole renders, against exact values:
- * - a mirror of reflectance Ks facing an emitter of radiance Ke shows Ks * Ke in every pixel;
+ * - a mirror of reflectance Ks facing an emitter of radiance Ke shows Ks * Ke in every pixel,
+ *   and the cache places no record on it (Kd = 0);
  * - a clear slab of index 1.5 at normal incidence, with an emitter of red radiance behind it
  *   and a green sky in front, shows in red what it transmits and in green what it reflects:
  *   Fresnel's R = 0.04 at each face, summed over the inter-reflections that fit in the
@@ -36,7 +37,9 @@ TEST(Specular, MirrorShowsKsTimesWhatItFaces) {
       "quad_lights": [{"corner": [-500, 2, -500], "edge_u": [1000, 0, 0], "edge_v": [0, 0, 1000], "radiance": [2, 3, 4]}],
       "render": {"gi": ")") + gi + R"(", "spp": 4, "path_spp": 4}
     })");
-    const Film film = test::render_desc(test::load_desc(file)).film;
+    const auto out = test::render_desc(test::load_desc(file));
+    EXPECT_EQ(out.stats.totals.records_created, 0u) << gi << ": no record on a surface without Kd";
+    const Film& film = out.film;
     for (const Vec3& p : film.pixels) {
       ASSERT_NEAR(p.x, 0.2f * 2, 1e-5f) << gi;
       ASSERT_NEAR(p.y, 0.5f * 3, 1e-5f) << gi;
