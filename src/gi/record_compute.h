@@ -7,7 +7,9 @@
  * cache one level deeper). Emission seen by hemisphere rays is not counted: the camera hit's
  * direct lighting holds it. The sky is the other way round: a ray that escapes brings the sky's
  * radiance, and the point's direct lighting leaves the sky out (see Lights::Sky), so smooth
- * skylight is cached and interpolated instead of sampled per pixel.
+ * skylight is cached and interpolated instead of sampled per pixel. A hemisphere ray sees only
+ * the diffuse part Kd of what it hits (no caustics through mirrors or glass), and a cut-out's
+ * holes (accel.h).
  *
  * From the same samples: the harmonic-mean distance R and the rotational and translational
  * irradiance gradients (Ward & Heckbert 1992, cosine-weighted form).

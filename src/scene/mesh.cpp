@@ -3,6 +3,8 @@
  * Faces are triangulated; faces with indices out of range or fewer than 3 vertices, non-finite
  * coordinates, a missing material library or texture, and a mesh without faces are errors
  * (naming the file and, where known, the line); zero-area triangles are skipped and counted.
+ * Materials: Kd, Ke, map_Kd, and by illum a Phong lobe, mirror or dielectric (Ks, Ns, Ni, Tf),
+ * cut-outs (d, map_d); see scenes/README.md, "Materials".
  */
 #include <algorithm>
 #include <charconv>
