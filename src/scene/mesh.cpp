@@ -308,12 +308,10 @@ void set_scattering(Material& mat, const tinyobj::material_t& m, const WrittenTe
   for (Vec3* other : {&mat.ks, &mat.tf}) {
     if (other == &mat.tf && !dielectric) continue;
     for (int c = 0; c < 3; ++c) {
-      float& kd = c == 0 ? mat.kd.x : c == 1 ? mat.kd.y : mat.kd.z;
-      float& k = c == 0 ? other->x : c == 1 ? other->y : other->z;
-      if (kd + k <= 1) continue;
-      const float scale = 0.999f / (kd + k);
-      kd *= scale;
-      k *= scale;
+      const float sum = mat.kd[c] + (*other)[c];
+      if (sum <= 1) continue;
+      mat.kd[c] *= 0.999f / sum;
+      (*other)[c] *= 0.999f / sum;
       scaled = true;
     }
   }
