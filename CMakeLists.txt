@@ -80,9 +80,9 @@ icr_part(gi DEPENDS core scene accel light cache SOURCES src/gi/record_compute.c
 icr_part(film DEPENDS core SOURCES src/film/film.cpp src/film/image_io.cpp)
 icr_part(tasks DIR tasks DEPENDS core scene accel light cache gi film LIBS TBB::tbb
   SOURCES tasks/tile_trace.cpp tasks/cached_indirect.cpp tasks/irradiance_evaluate.cpp tasks/cache_insert.cpp
-          tasks/task_graph.cpp)
+          tasks/task_graph.cpp tasks/tile_records.cpp tasks/deterministic_pass.cpp)
 icr_part(render DEPENDS core scene accel light cache gi film tasks LIBS TBB::tbb nlohmann_json::nlohmann_json
-  SOURCES src/render/renderer.cpp src/render/animation.cpp src/render/stats.cpp)
+  SOURCES src/render/renderer.cpp src/render/animation.cpp src/render/stats.cpp src/render/deterministic_frame.cpp)
 
 # Everything below the CLI, for the tests, perf/ tools and fuzzers.
 add_library(icrender_core INTERFACE)

@@ -30,7 +30,8 @@ void cache_insert(const PassContext& pass, Record& record) {
   clamp_record_radius(pass, record);
   if (!pass.shading.settings.gradients)
     for (int c = 0; c < 3; ++c) record.rot_grad[c] = record.trans_grad[c] = Vec3(0);
-  pass.cache->insert(record);
+  if (pass.tile_records) pass.tile_records->add(record);  // published at the pass's end
+  else pass.cache->insert(record);
 }
 
 }  // namespace icr

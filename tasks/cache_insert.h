@@ -6,6 +6,7 @@
  *  - by the image: a * R between --min-spacing and --max-spacing pixels, projected at the
  *    record's depth through the camera; where that makes R exceed the gradient's limit, the
  *    translational gradient is scaled down to match instead.
+ * In a deterministic pass the record goes to the tile's own records instead of the cache.
  */
 #pragma once
 #include "cache/record.h"

@@ -29,6 +29,18 @@ double clock_overhead_seconds() {
   return overhead;
 }
 
+// The lookup: the shared cache alone, or in a deterministic pass the shared cache (read-only)
+// and then the tile's own records, summed as one cache.
+bool lookup(const PassContext& pass, const SurfacePoint& sp, uint32_t level, Vec3& e) {
+  if (!pass.tile_records) return pass.cache->lookup(sp.p, sp.ns, level, e);
+  IrradianceSum sum;
+  pass.cache->accumulate(sp.p, sp.ns, level, sum);
+  pass.tile_records->accumulate(sp.p, sp.ns, level, pass.cache->global().accuracy(), sum);
+  if (!sum.found()) return false;
+  e = sum.estimate();
+  return true;
+}
+
 }  // namespace
 
 Vec3 cached_indirect(const PassContext& pass, const SurfacePoint& sp, uint32_t level, ThreadStats& stats) {
@@ -36,7 +48,7 @@ Vec3 cached_indirect(const PassContext& pass, const SurfacePoint& sp, uint32_t l
   const bool timed = (stats.lookups & 15) == 0;  // time 1 lookup in 16: clock reads cost more than a hit
   const auto start = timed ? Clock::now() : Clock::time_point();
   ++stats.lookups;
-  const bool found = pass.cache->lookup(sp.p, sp.ns, level, e);
+  const bool found = lookup(pass, sp, level, e);
   if (timed) {
     const double seconds = seconds_since(start) - clock_overhead_seconds();
     stats.interpolate_seconds += 16 * std::max(0.0, seconds);

@@ -13,6 +13,14 @@ Record evaluate_irradiance(const PassContext& pass, const SurfacePoint& sp, uint
   const RenderSettings& settings = pass.shading.settings;
   HemisphereSamples samples = make_hemisphere_samples(settings.rays_per_record);
   const uint32_t seed = record_seed(sp.p, level, settings.seed);
+  if (deeper && pass.tile_records) {
+    // Deterministic pass: the deeper lookups read and grow the tile's records, so the rows
+    // run in order on this thread (the pass's other tiles keep the threads busy).
+    RayCounts counts;
+    gather_hemisphere_rows(pass.shading, sp, level, seed, 0, samples.layout.theta, deeper, samples, counts);
+    pass.stats->local().rays += counts;
+    return record_from_samples(samples, Frame(sp.ns), sp.p);
+  }
   tbb::this_task_arena::isolate([&] {
     tbb::parallel_for(tbb::blocked_range<int>(0, samples.layout.theta, 4), [&](const tbb::blocked_range<int>& rows) {
       RayCounts counts;

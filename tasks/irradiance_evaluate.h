@@ -3,6 +3,7 @@
  * turn them into a record (irradiance, harmonic-mean distance, gradients). The rows of strata
  * are a parallel_for inside an isolated region, so idle threads can help with a record near
  * the end of a frame while the waiting thread never picks up an unrelated tile meanwhile.
+ * In a deterministic pass with deeper bounces the rows run in order instead (see the .cpp).
  */
 #pragma once
 #include "accel/surface.h"

@@ -2,7 +2,8 @@
  * pass_context.h: what every task of one rendering pass (the overture or the final pass)
  * shares: the read-only shading context, the irradiance cache, the film (null during the
  * overture), the per-thread statistics, the progress display and the pass's geometry (tile
- * size, pixel stride).
+ * size, pixel stride). In a deterministic pass each tile runs with its own copy, whose
+ * tile_records holds the tile's records of the pass (the shared cache is then read-only).
  */
 #pragma once
 #include <tbb/enumerable_thread_specific.h>
@@ -12,6 +13,7 @@
 #include "core/progress.h"
 #include "film/film.h"
 #include "gi/context.h"
+#include "tasks/tile_records.h"
 
 namespace icr {
 
@@ -23,6 +25,7 @@ struct PassContext {
   int tile = kDefaultTile;
   tbb::enumerable_thread_specific<ThreadStats>* stats = nullptr;
   Progress* progress = nullptr;            // null: no progress display
+  TileRecords* tile_records = nullptr;     // deterministic pass: this tile's records; null: free mode
 };
 
 struct Tile {

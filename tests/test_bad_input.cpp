@@ -334,6 +334,7 @@ std::vector<Case> cases() {
       {"no_output", {}, "render {d}/scene.json --stats {d}/stats.json", "", "--output is required"},
       {"spacing_inverted", {}, "", "--min-spacing 50 --max-spacing 10", "--min-spacing/--max-spacing"},
       {"tra_with_threads", {}, "", "--cache tra --threads 2", "--cache tra"},
+      {"deterministic_and_free", {}, "", "--deterministic --free", "--deterministic excludes --free"},
       {"output_jpg", {}, "render {d}/scene.json -o {d}/out.jpg --stats {d}/stats.json", "", "out.jpg: unsupported image format '.jpg'"},
       {"output_txt", {}, "render {d}/scene.json -o {d}/out.txt --stats {d}/stats.json", "", "out.txt: unsupported image format '.txt'"},
       {"output_no_extension", {}, "render {d}/scene.json -o {d}/out --stats {d}/stats.json", "", "unsupported image format"},

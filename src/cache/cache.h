@@ -6,6 +6,10 @@
  *   wf   one shared wait-free octree (octree.h)
  * All variants store records in the same Octree and weigh them with the same functions
  * (weights.h); they differ only in how threads reach the records.
+ *
+ * Deterministic renders (tasks/deterministic_pass.h) use the cache differently: during a pass
+ * they only read it (accumulate), and between passes one thread publishes the pass's records
+ * in a fixed order (publish). Every variant then holds the same records in the same layout.
  */
 #pragma once
 #include <memory>
@@ -47,6 +51,12 @@ class IrradianceCache {
   virtual bool lookup(Vec3 x, Vec3 n, uint32_t level, Vec3& irradiance) = 0;
   // Stores a record (its influence radius is the accuracy times record.radius).
   virtual void insert(const Record& record) = 0;
+  // Adds the weighted sum of the globally visible records at (x, n) to `sum` (deterministic
+  // passes: the shared cache is read-only while they run, and they add their tile's own records).
+  virtual void accumulate(Vec3 x, Vec3 n, uint32_t level, IrradianceSum& sum) = 0;
+  // Stores a record where every thread sees it at once; called with no lookup or insert in
+  // flight, from one thread (the end of a deterministic pass, loading a cache file).
+  virtual void publish(const Record& record) { insert(record); }
   // Called between frames, with no lookup or insert in flight.
   virtual void end_frame() {}
   // Every record the cache holds (globally visible ones; call after end_frame()).

@@ -124,9 +124,9 @@ uint64_t load_cache(const std::filesystem::path& path, IrradianceCache& cache, u
   std::ifstream file(path, std::ios::binary);
   if (!file) fail(where + ": cannot open");
   const std::vector<uint8_t> data((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-  const uint64_t count = read_cache_bytes(data, fingerprint, where, [&](const Record& r) {
-    cache.insert(r);
-  });
+  // publish: in the file's order straight into the shared records, for every variant alike (LW
+  // would otherwise merge them in its local octree's walk order).
+  const uint64_t count = read_cache_bytes(data, fingerprint, where, [&](const Record& r) { cache.publish(r); });
   cache.end_frame();
   return count;
 }

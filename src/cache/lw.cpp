@@ -27,6 +27,16 @@ class LwCache final : public IrradianceCache {
     Local& local = locals_.local();
     return local.tree && local.tree->interpolate(x, n, level, e);
   }
+  void accumulate(Vec3 x, Vec3 n, uint32_t level, IrradianceSum& sum) override {
+    global_->accumulate(x, n, level, sum);  // read-only while any lookup runs (see lookup)
+    const Local& local = locals_.local();
+    if (local.tree) local.tree->accumulate(x, n, level, sum);
+  }
+  // Straight into the global cache: the caller runs alone (cache.h).
+  void publish(const Record& r) override {
+    global_->insert(r, merge_counters_);
+    ++merged_;
+  }
   void insert(const Record& r) override {
     Local& local = locals_.local();
     if (!local.tree) local.tree = make_octree();

@@ -127,25 +127,25 @@ void Octree::append(uint32_t node, const Insertion& ins, bool home) {
 }
 
 bool Octree::interpolate(Vec3 x, Vec3 n, uint32_t level, Vec3& irradiance) const {
+  IrradianceSum sum;
+  accumulate(x, n, level, sum);
+  if (!sum.found()) return false;
+  irradiance = sum.estimate();
+  return true;
+}
+
+void Octree::accumulate(Vec3 x, Vec3 n, uint32_t level, IrradianceSum& sum) const {
   const float accuracy = accuracy_;
-  Vec3 sum(0);
-  float weight_sum = 0;
   auto consider = [&](const NodeEntry& entry, uint32_t id) {
-    // Most candidates lie beyond a * R_i, where the distance term alone reaches the threshold:
-    // reject them from the entry, before touching the record, the square roots and the division
-    // (the weight there is 0 anyway).
+    // Most candidates lie beyond a * R_i: reject them from the entry, before touching the
+    // record, the square roots and the division.
     const Vec3 xi(entry.x, entry.y, entry.z);
     const float radius = entry.radius;
-    const Vec3 d = x - xi;
-    if (dot(d, d) >= accuracy * accuracy * radius * radius) return;
+    if (beyond_reach(x, xi, radius, accuracy)) return;
     const RecordBlock& rb = records_.block_of(id);
     const size_t i = id % RecordBlock::kSize;
     if (rb.level[i] != level) return;
-    const Vec3 ni = rb.normal[i];
-    const float w = valid_weight(x, n, xi, ni, radius, accuracy);
-    if (w == 0) return;
-    sum += extrapolate(x, n, xi, ni, rb.irradiance[i], rb.rot_grad[i], rb.trans_grad[i]) * w;
-    weight_sum += w;
+    add_valid_record(x, n, xi, rb.normal[i], radius, accuracy, rb.irradiance[i], rb.rot_grad[i], rb.trans_grad[i], sum);
   };
   // One path: the nodes that contain x. Every record whose sphere reaches x is listed there.
   uint32_t node = root_;
@@ -161,9 +161,6 @@ bool Octree::interpolate(Vec3 x, Vec3 n, uint32_t level, Vec3& irradiance) const
     center = child_center(center, half, octant);
     half *= 0.5f;
   }
-  if (!(weight_sum > 0)) return false;
-  irradiance = vmax(sum / weight_sum, Vec3(0));
-  return true;
 }
 
 Record Octree::record(uint32_t id) const {

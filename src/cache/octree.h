@@ -150,6 +150,8 @@ class Octree {
   // Gradient-corrected weighted average of the valid records at (x, n) of the given bounce
   // level. Returns false when no record is valid (a cache miss).
   bool interpolate(Vec3 x, Vec3 n, uint32_t level, Vec3& irradiance) const;
+  // The same lookup's weighted sum, added to `sum` (in the octree's fixed listing order).
+  void accumulate(Vec3 x, Vec3 n, uint32_t level, IrradianceSum& sum) const;
 
   // Calls f(index) for every published record (for merges, saving and checks).
   template <class F>

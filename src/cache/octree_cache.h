@@ -31,6 +31,10 @@ class OctreeCache final : public IrradianceCache {
     [[maybe_unused]] const auto guard = access_.guard();  // held for the call: a no-op, or the lock
     return tree_.interpolate(x, n, level, e);
   }
+  void accumulate(Vec3 x, Vec3 n, uint32_t level, IrradianceSum& sum) override {
+    [[maybe_unused]] const auto guard = access_.guard();  // held for the call: a no-op, or the lock
+    tree_.accumulate(x, n, level, sum);
+  }
   void insert(const Record& r) override {
     [[maybe_unused]] const auto guard = access_.guard();  // held for the call: a no-op, or the lock
     tree_.insert(r, access_.counters());

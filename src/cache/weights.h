@@ -5,6 +5,10 @@
  * Error of record i at point x with normal n:  e = |x - x_i| / R_i + sqrt(1 - n . n_i).
  * The record is valid when e < a (accuracy). Its weight 1/e - 1/a falls continuously to 0 at
  * the validity boundary, so interpolation has no seams where a record's influence ends.
+ *
+ * IrradianceSum is an interpolation in progress: the weighted sum of the records considered so
+ * far and their weights. A lookup over several stores (the shared cache, then a tile's own
+ * records in a deterministic pass) adds them all to one sum, in a fixed order.
  */
 #pragma once
 #include "cache/record.h"
@@ -45,6 +49,30 @@ inline Vec3 extrapolate(Vec3 x, Vec3 n, Vec3 xi, Vec3 ni, Vec3 irradiance, const
   return {irradiance.x + dot(rotation, rot[0]) + dot(offset, trans[0]),
           irradiance.y + dot(rotation, rot[1]) + dot(offset, trans[1]),
           irradiance.z + dot(rotation, rot[2]) + dot(offset, trans[2])};
+}
+
+struct IrradianceSum {
+  Vec3 weighted{0};
+  float weight = 0;
+  bool found() const { return weight > 0; }
+  // The interpolated irradiance (call only when found()).
+  Vec3 estimate() const { return vmax(weighted / weight, Vec3(0)); }
+};
+
+// Adds record i's gradient-corrected estimate at (x, n) with its weight, when it is valid there.
+inline void add_valid_record(Vec3 x, Vec3 n, Vec3 xi, Vec3 ni, float radius, float accuracy, Vec3 irradiance,
+                             const Vec3 rot[3], const Vec3 trans[3], IrradianceSum& sum) {
+  const float w = valid_weight(x, n, xi, ni, radius, accuracy);
+  if (w == 0) return;
+  sum.weighted += extrapolate(x, n, xi, ni, irradiance, rot, trans) * w;
+  sum.weight += w;
+}
+
+// The cheap first test of every lookup: beyond a * R_i the distance term alone reaches the
+// threshold (the weight there is 0 anyway).
+inline bool beyond_reach(Vec3 x, Vec3 xi, float radius, float accuracy) {
+  const Vec3 d = x - xi;
+  return dot(d, d) >= accuracy * accuracy * radius * radius;
 }
 
 }  // namespace icr

@@ -22,6 +22,7 @@ struct Options {
   std::optional<int> spp, width, height, bounces, rays_per_record, light_samples;
   std::optional<float> accuracy, min_spacing, max_spacing;
   bool overture = false, no_overture = false, no_gradients = false, quiet = false;
+  bool deterministic = false, free = false;  // neither: the default (render_command.cpp)
   int tile = kDefaultTile;
   int cache_mb = kDefaultCacheMiB;
   std::optional<uint32_t> seed;

@@ -81,6 +81,7 @@ RenderOptions render_options(const Options& o, CacheVariant variant) {
   options.tile = o.tile;
   options.cache_max_bytes = size_t(o.cache_mb) << 20;
   options.progress = !o.quiet && isatty(STDERR_FILENO);  // a progress line only on a terminal
+  options.deterministic = o.deterministic;
   return options;
 }
 

@@ -11,6 +11,7 @@
 
 #include "core/clock.h"
 #include "core/progress.h"
+#include "render/deterministic_frame.h"
 #include "tasks/task_graph.h"
 
 namespace icr {
@@ -70,25 +71,32 @@ Film Renderer::render_frame_in_arena(RenderStats& stats) {
   PassContext final_pass{ShadingContext{scene_, *accel_, *lights_, *camera_, settings}, cache_.get(), &film, 1,
                           options_.tile, &thread_stats, &progress};
 
-  double overture_seconds = 0;
-  if (cache_ && settings.overture && settings.bounces > 0) {
-    const auto start = Clock::now();
-    PassContext overture = final_pass;
-    overture.film = nullptr;
-    overture.stride = kOvertureStride;
-    overture.progress = nullptr;
-    run_pass(overture);
-    overture_seconds = seconds_since(start);
-  }
+  const bool overture = cache_ && settings.overture && settings.bounces > 0;
   const auto start = Clock::now();
-  run_pass(final_pass);
+  double overture_seconds = 0;
+  if (cache_ && options_.deterministic) {
+    const auto strides = overture ? deterministic_overture_strides(options_.tile) : std::vector<int>();
+    overture_seconds = render_deterministic_frame(final_pass, strides);
+  } else {
+    if (overture) {
+      PassContext overture_pass = final_pass;
+      overture_pass.film = nullptr;
+      overture_pass.stride = kOvertureStride;
+      overture_pass.progress = nullptr;
+      run_pass(overture_pass);
+      overture_seconds = seconds_since(start);
+    }
+    run_pass(final_pass);
+  }
   if (cache_) cache_->end_frame();
   stats.overture_s += overture_seconds;
-  stats.render_s += seconds_since(start) + overture_seconds;
+  stats.render_s += seconds_since(start);
 
   for (const ThreadStats& t : thread_stats) stats.totals += t;
   stats.accel_s = accel_seconds_;
   stats.threads = options_.threads;
+  // Without a cache nothing a thread computes reaches another pixel: deterministic either way.
+  stats.deterministic = options_.deterministic || !cache_;
   stats.has_cache = cache_ != nullptr;
   stats.variant = cache_ ? variant_name(cache_->variant()) : "none";
   if (cache_) stats.cache = cache_->stats();

@@ -5,7 +5,9 @@
  *
  * Inputs: the Scene (geometry and materials), its SceneDesc (camera, sun and sky, render
  * settings: read once, here) and the RenderOptions: threads (>= 1, may exceed the cores),
- * the cache variant, the tile size, the cache memory cap, progress display.
+ * the cache variant, the tile size, the cache memory cap, progress display, and whether the
+ * frames are deterministic (render/deterministic_frame.h: the same pixels, records and cache
+ * for any thread count and variant) or free (threads share records the moment they exist).
  */
 #pragma once
 #include <memory>
@@ -24,6 +26,7 @@ struct RenderOptions {
   int tile = kDefaultTile;
   size_t cache_max_bytes = kDefaultCacheBytes;
   bool progress = false;
+  bool deterministic = false;
 };
 
 class Renderer {

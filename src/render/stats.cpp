@@ -36,6 +36,7 @@ nlohmann::json stats_to_json(const RenderStats& s) {
   json j;
   j["variant"] = s.variant;
   j["threads"] = s.threads;
+  j["deterministic"] = s.deterministic;
   j["image"] = {{"width", s.width}, {"height", s.height}, {"spp", s.spp}};
   j["render_s"] = s.render_s;
   j["phases"] = {{"load_s", s.load_s}, {"accel_s", s.accel_s}, {"overture_s", s.overture_s},

@@ -23,6 +23,7 @@ struct RenderStats {
   bool has_cache = false;
   std::string variant;
   int threads = 1;
+  bool deterministic = false;  // rendered by deterministic passes (or without a cache)
   size_t triangles = 0, materials = 0, lights = 0, emitter_triangles = 0, degenerate_skipped = 0;
   int width = 0, height = 0, spp = 0;
   std::vector<std::string> warnings;  // the run's warnings as printed, without "icrender: warning: "

@@ -1,0 +1,28 @@
+/*
+ * deterministic_pass.h: one pass of a deterministic render (--deterministic) as a TBB task
+ * graph. Like run_pass (task_graph.h), one task per tile, but the tiles share nothing they
+ * compute during the pass: each reads the shared cache, which no one writes meanwhile, and its
+ * own TileRecords (tile_records.h). What a tile computes then depends on the tile and the
+ * cache's state at the pass's start alone, never on which thread ran it or when.
+ *
+ * Parameters: the pass (film null for an overture pass at pass.stride), the frame's tiles
+ * (make_tiles) and `which`: the indices of the tiles this process renders (all of them, or a
+ * rank's share in a distributed render).
+ * Returns the pass's records by tile index: tiles.size() lists, empty for tiles not in `which`.
+ * It publishes nothing: the caller hands the result to publish_records once the pass is over.
+ */
+#pragma once
+#include <vector>
+
+#include "tasks/pass_context.h"
+#include "tasks/tile_records.h"
+
+namespace icr {
+
+RecordsByTile run_deterministic_pass(const PassContext& pass, const std::vector<Tile>& tiles,
+                                     const std::vector<size_t>& which);
+
+// 0, 1, ..., count - 1: every tile.
+std::vector<size_t> all_tiles(size_t count);
+
+}  // namespace icr
