@@ -6,8 +6,8 @@
   or how to install it).
 - Scenes: `SCENES` (the paper's scenes and their stand-ins), `select_scenes()`, `missing_meshes()` /
   `scene_available()` (mesh files resolved like the renderer does).
-- Rendering: `render()` (one `icrender render` with --stats; returns the stats JSON plus the
-  process's CPU and wall seconds), `interleaved()` (configurations rendered round by round in a
+- Rendering: `render()` (one `icrender render` with --stats, in the free mode unless the arguments
+  say --deterministic; returns the stats JSON plus the process's CPU and wall seconds), `interleaved()` (configurations rendered round by round in a
   rotating order), `round_ratios()`, `lockstep()` (build/perf/icrender-lockstep).
 - Images: `compare()` and `image_stats()`, both through build/perf/icrender-compare
   (perf/imgcompare.cpp): the RMSE of pixels clamped to [0, 1], optionally of differences of
@@ -208,7 +208,7 @@ def render(scene, args, out_dir, image="image.exr", stats="stats.json", fatal=Tr
     stats_path = os.path.join(out_dir, stats)
     image = os.path.join(out_dir, image)
     cmd = list(wrapper) + [BIN, "render", os.path.join(ROOT, scene), "-o", image, "--stats", stats_path,
-                           "--quiet"] + list(args)
+                           "--quiet"] + free_unless_asked(BIN, args) + list(args)
     if label:
         print("perf: %s" % label, file=sys.stderr, flush=True)
     before, started = resource.getrusage(resource.RUSAGE_CHILDREN), time.monotonic()
@@ -229,6 +229,21 @@ def render(scene, args, out_dir, image="image.exr", stats="stats.json", fatal=Tr
     s["_cores"] = s["_cpu_s"] / wall if wall > 0 else 0.0
     s["_image"] = image
     return s
+
+
+_KNOWS_FREE = {}
+
+
+def free_unless_asked(binary, args):
+    """["--free"] unless args choose a mode (--deterministic or --free) or the binary predates the
+    modes: still images are deterministic by default (README), and the paper's numbers (speed-ups,
+    Table 1, memory) are measured in the free mode."""
+    if "--deterministic" in args or "--free" in args:
+        return []
+    if binary not in _KNOWS_FREE:
+        r = subprocess.run([binary, "render", "--help"], capture_output=True, text=True)
+        _KNOWS_FREE[binary] = "--free" in r.stdout
+    return ["--free"] if _KNOWS_FREE[binary] else []
 
 
 def lockstep(scene, variants, threads, args, out_dir):

@@ -22,7 +22,11 @@
  *     byte (save, load, save is a fixed point).
  * Frame 1's image differs from frame 2's, which is why frame 2, not frame 1, is the reference.
  * (Mixing the settings would not be exact: an overture over the cache of a run without one
- * looks up at pixel centres that no camera sample hit, and may create records there.)
+ * looks up at pixel centres that no camera sample hit, and may create records there. Nor
+ * would mixing modes: a still image is deterministic by default and an animation free, and
+ * their overtures sample different pixels; so both runs name the mode, and the check runs in
+ * each. In the deterministic mode the same holds at any thread count; one thread keeps the
+ * free mode's order of work fixed.)
  * Also: a cache file made for another scene (a moved mesh) is refused, naming the file.
  */
 #include <gtest/gtest.h>
@@ -73,12 +77,12 @@ void expect_identical(const Film& a, const Film& b, const std::string& what) {
   EXPECT_EQ(differing, 0) << what << ": first at pixel " << first;
 }
 
-void check_round_trip(const char* overture) {
+void check_round_trip(const char* overture, const char* mode) {
   test::TempDir dir;
   const auto d = dir.path();
   const auto s = [&](const char* name) { return (d / name).string(); };
 
-  ASSERT_EQ(icrender({overture, "--frames", "2", "-o", s("frame.exr"), "--cache-out", s("a.icr"), "--stats", s("a.json")}), 0);
+  ASSERT_EQ(icrender({overture, mode, "--frames", "2", "-o", s("frame.exr"), "--cache-out", s("a.icr"), "--stats", s("a.json")}), 0);
   const nlohmann::json a = read_json(d / "a.json");
   ASSERT_EQ(a["frames"].size(), 2u);
   const uint64_t created_1 = a["frames"][0]["records_created"], created_2 = a["frames"][1]["records_created"];
@@ -86,7 +90,7 @@ void check_round_trip(const char* overture) {
   EXPECT_EQ(created_2, 0u) << "the second frame of the same camera";
   EXPECT_EQ(uint64_t(a["records"]), created_1);
 
-  ASSERT_EQ(icrender({overture, "--cache-in", s("a.icr"), "-o", s("loaded.exr"), "--cache-out", s("b.icr"), "--stats",
+  ASSERT_EQ(icrender({overture, mode, "--cache-in", s("a.icr"), "-o", s("loaded.exr"), "--cache-out", s("b.icr"), "--stats",
                       s("b.json")}),
             0);
   const nlohmann::json b = read_json(d / "b.json");
@@ -101,9 +105,14 @@ void check_round_trip(const char* overture) {
   EXPECT_NE(std::memcmp(f1.pixels.data(), f2.pixels.data(), f1.pixels.size() * sizeof(Vec3)), 0);
 }
 
-TEST(CacheRoundTrip, LoadedCacheRendersLikeTheSecondFrame) { check_round_trip("--no-overture"); }
+TEST(CacheRoundTrip, LoadedCacheRendersLikeTheSecondFrame) { check_round_trip("--no-overture", "--free"); }
 
-TEST(CacheRoundTrip, LoadedCacheRendersLikeTheSecondFrameWithTheOverture) { check_round_trip("--overture"); }
+TEST(CacheRoundTrip, LoadedCacheRendersLikeTheSecondFrameWithTheOverture) { check_round_trip("--overture", "--free"); }
+
+TEST(CacheRoundTrip, DeterministicLoadedCacheRendersLikeTheSecondFrame) {
+  check_round_trip("--no-overture", "--deterministic");
+  check_round_trip("--overture", "--deterministic");
+}
 
 TEST(CacheRoundTrip, ACacheFromAnotherSceneIsRefused) {
   test::TempDir dir;

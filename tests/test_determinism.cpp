@@ -11,7 +11,8 @@
  *    identical at 1 and 2 threads.
  *  - The renders really use the deterministic passes: the free mode at 2 threads computes
  *    records in another order, so its saved cache differs from the deterministic one.
- *  - --stats says "deterministic": true or false.
+ *  - --stats says "deterministic": true or false; without --deterministic or --free, one frame
+ *    is deterministic and an animation free.
  * Tiny images (80x60, one camera sample, 64 hemisphere rays) keep the whole file near a second.
  */
 #include <gtest/gtest.h>
@@ -193,12 +194,15 @@ TEST(Deterministic, StatsSayWhetherTheRenderWasDeterministic) {
   const std::string base = (test::source_dir() / "scenes" / "cornell.json").string() + " -o " +
                            (dir.path() / "out.hdr").string() + " --width 32 --height 24 --spp 1 --rays-per-record 16 --quiet --stats " +
                            (dir.path() / "stats.json").string();
-  for (const char* mode : {"--deterministic", "--free"}) {
+  // The mode given, else deterministic for one frame and free for animations (render_command.cpp).
+  const std::pair<const char*, bool> modes[] = {
+      {"--deterministic", true}, {"--free", false}, {"", true}, {"--frames 2", false}, {"--frames 2 --deterministic", true}};
+  for (const auto& [mode, deterministic] : modes) {
     const auto result = test::run_cli_in_process("render " + base + " " + mode);
     ASSERT_EQ(result.exit_code, 0) << result.output;
     std::ifstream in(dir.path() / "stats.json");
     const auto stats = nlohmann::json::parse(in);
-    EXPECT_EQ(stats.at("deterministic").get<bool>(), std::string(mode) == "--deterministic") << mode;
+    EXPECT_EQ(stats.at("deterministic").get<bool>(), deterministic) << mode;
   }
 }
 

@@ -84,8 +84,8 @@ void add_render_options(CLI::App& render, Options& o) {
   render.add_flag("--no-gradients", o.no_gradients, "interpolate records without their gradients");
   render.add_option("--cache", o.cache, "cache variant: tra, lck, lw or wf (default)")->check(CLI::IsMember({"tra", "lck", "lw", "wf"}));
   auto* deterministic = render.add_flag("--deterministic", o.deterministic,
-                                        "the same image, records and cache for any --threads and --cache, run after run");
-  render.add_flag("--free", o.free, "threads share records the moment they exist (not reproducible)")->excludes(deterministic);
+                                        "the same image, records and cache for any --threads and --cache, run after run (default for one frame)");
+  render.add_flag("--free", o.free, "threads share records the moment they exist, not reproducible (default for --frames > 1)")->excludes(deterministic);
   render.add_option("--seed", o.seed, "seed of every random stream (default " + std::to_string(defaults.seed) + ")")->check(int_in(0, 4294967295LL));
   render.add_option("--frames", o.frames, "frames to render; the cache lives on between them")->check(int_in(1, 100000));
   render.add_flag("--orbit", o.orbit, "animate a 360-degree orbit of the eye around the look-at point");

@@ -74,6 +74,13 @@ void warn(const Options& o, RenderStats& stats, const std::string& warning) {
   if (!o.quiet) std::cerr << "icrender: warning: " << stats.warnings.back() << "\n";
 }
 
+// --deterministic or --free when given; otherwise deterministic for a still image (it costs a few
+// percent: perf/results/determinism.md) and free for animations, whose frame rate is the point.
+bool deterministic_mode(const Options& o) {
+  if (o.deterministic || o.free) return o.deterministic;
+  return o.frames == 1;
+}
+
 RenderOptions render_options(const Options& o, CacheVariant variant) {
   RenderOptions options;
   options.threads = o.threads;
@@ -81,7 +88,7 @@ RenderOptions render_options(const Options& o, CacheVariant variant) {
   options.tile = o.tile;
   options.cache_max_bytes = size_t(o.cache_mb) << 20;
   options.progress = !o.quiet && isatty(STDERR_FILENO);  // a progress line only on a terminal
-  options.deterministic = o.deterministic;
+  options.deterministic = deterministic_mode(o);
   return options;
 }
 
