@@ -22,7 +22,7 @@ namespace icr {
 constexpr uint32_t kCacheFileVersion = 1;
 
 void save_cache(const std::filesystem::path& path, const Octree& records, uint64_t fingerprint);
-// Inserts every record of the file into `cache`; returns how many. `fingerprint` is the
+// Publishes every record of the file into `cache`, in file order; returns how many. `fingerprint` is the
 // scene's (scene_fingerprint): a file made for another scene is refused.
 uint64_t load_cache(const std::filesystem::path& path, IrradianceCache& cache, uint64_t fingerprint);
 
