@@ -69,7 +69,7 @@ TEST(Lockstep, EveryStillRendersTheCliStillAtOneThread) {
   TempDir dir;
   const auto stats = dir.path() / "cli.json";
   const CliResult cli = run_cli("render " + scene + " -o " + (dir.path() / "s.exr").string() + size +
-                                " --threads 1 --cache wf --quiet --stats " + stats.string());
+                                " --threads 1 --cache wf --free --quiet --stats " + stats.string());  // lockstep renders free
   ASSERT_EQ(cli.exit_code, 0) << cli.output;
   const auto out = dir.path() / "stills.json";
   const CliResult lock =
