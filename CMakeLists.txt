@@ -57,7 +57,8 @@ function(icr_part name)
 endfunction()
 
 icr_part(core LIBS TBB::tbb Threads::Threads ${CMAKE_DL_LIBS}
-  SOURCES src/core/sampling.cpp src/core/error.cpp src/core/atomic_file.cpp src/core/progress.cpp src/core/image_codec.cpp)
+  SOURCES src/core/sampling.cpp src/core/error.cpp src/core/atomic_file.cpp src/core/progress.cpp src/core/image_codec.cpp
+          src/core/module.cpp)
 set_target_properties(icr_core PROPERTIES POSITION_INDEPENDENT_CODE ON)  # the image module links it too
 target_compile_definitions(icr_core PRIVATE ICRENDER_MODULE_DIR="${CMAKE_BINARY_DIR}")
 
@@ -82,7 +83,23 @@ icr_part(tasks DIR tasks DEPENDS core scene accel light cache gi film LIBS TBB::
   SOURCES tasks/tile_trace.cpp tasks/cached_indirect.cpp tasks/irradiance_evaluate.cpp tasks/cache_insert.cpp
           tasks/task_graph.cpp tasks/tile_records.cpp tasks/deterministic_pass.cpp)
 icr_part(render DEPENDS core scene accel light cache gi film tasks LIBS TBB::tbb nlohmann_json::nlohmann_json
-  SOURCES src/render/renderer.cpp src/render/animation.cpp src/render/stats.cpp src/render/deterministic_frame.cpp)
+  SOURCES src/render/renderer.cpp src/render/animation.cpp src/render/stats.cpp src/render/deterministic_frame.cpp
+          src/render/cluster.cpp)
+
+# The MPI module: the only code that links MPI, dlopen'ed by the CLI only when mpirun started the
+# process (render/cluster.h). Without an MPI library at build time it is not built, and icrender
+# runs as one process.
+set(MPI_CXX_SKIP_MPICXX ON)  # the C API only: no libmpi_cxx
+find_package(MPI COMPONENTS CXX QUIET)
+option(ICRENDER_MPI "Build the MPI module (needs libopenmpi-dev)" ${MPI_CXX_FOUND})
+if(ICRENDER_MPI)
+  find_package(MPI COMPONENTS CXX REQUIRED)
+  add_library(icrender_mpi MODULE src/mpi/mpi_cluster.cpp)
+  target_include_directories(icrender_mpi PRIVATE ${CMAKE_BINARY_DIR}/include/core ${CMAKE_BINARY_DIR}/include/cache
+                             ${CMAKE_BINARY_DIR}/include/film ${CMAKE_BINARY_DIR}/include/render)
+  target_link_libraries(icrender_mpi PRIVATE MPI::MPI_CXX)
+  set_target_properties(icrender_mpi PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+endif()
 
 # Everything below the CLI, for the tests, perf/ tools and fuzzers.
 add_library(icrender_core INTERFACE)
@@ -97,6 +114,9 @@ target_include_directories(icr_cli PRIVATE $<TARGET_PROPERTY:PkgConfig::OIIO,INT
 add_executable(icrender src/cli/main.cpp)
 target_link_libraries(icrender PRIVATE icr_cli)
 add_dependencies(icrender icrender_oiio)
+if(ICRENDER_MPI)
+  add_dependencies(icrender icrender_mpi)
+endif()
 
 if(ICRENDER_FUZZ)
   add_subdirectory(tests/fuzz)

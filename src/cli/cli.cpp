@@ -14,6 +14,7 @@
 #include "cache/octree.h"
 #include "cli/render_command.h"
 #include "core/error.h"
+#include "render/cluster.h"
 
 namespace icr::cli {
 namespace {
@@ -37,20 +38,32 @@ int report_error(const char* what) {
   return 1;
 }
 
-// Runs the render, turning every exception into one error line and exit status 1.
+// Runs the render on this process's rank, turning every exception into one error line and exit
+// status 1. Past the ranks' agreement that the setup succeeded (render_command.cpp's settle), a
+// failure on one rank of several ends all of them at once: the others would wait for it forever.
 int run_reporting_errors(const Options& o) {
+  std::unique_ptr<Cluster> cluster;
+  const auto fail_all = [&](int status) {
+    if (cluster && cluster->size() > 1) cluster->abort(status);
+    return status;
+  };
   try {
-    return run_render(o);
+    cluster = join_cluster();
+    return run_render(o, *cluster);
+  } catch (const QuietFailure&) {
+    return 1;
+  } catch (const AgreedFailure& e) {
+    return report_error(e.what());
   } catch (const InputError& e) {
-    return report_error(e.what());
+    return fail_all(report_error(e.what()));
   } catch (const CacheFull& e) {
-    return report_error(("--cache-mb " + std::to_string(o.cache_mb) + ": " + e.what() + "; raise --cache-mb").c_str());
+    return fail_all(report_error(("--cache-mb " + std::to_string(o.cache_mb) + ": " + e.what() + "; raise --cache-mb").c_str()));
   } catch (const std::bad_alloc&) {
-    return report_error("out of memory");
+    return fail_all(report_error("out of memory"));
   } catch (const std::exception& e) {
-    return report_error(e.what());
+    return fail_all(report_error(e.what()));
   } catch (...) {
-    return report_error("unexpected failure");
+    return fail_all(report_error("unexpected failure"));
   }
 }
 

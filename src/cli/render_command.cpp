@@ -9,7 +9,9 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <exception>
 #include <iostream>
+#include <optional>
 #include <thread>
 
 #include <sys/resource.h>
@@ -22,6 +24,7 @@
 #include "core/image_codec.h"
 #include "film/image_io.h"
 #include "render/animation.h"
+#include "render/cluster.h"
 #include "render/renderer.h"
 #include "render/stats.h"
 #include "scene/assets.h"
@@ -81,13 +84,14 @@ bool deterministic_mode(const Options& o) {
   return o.frames == 1;
 }
 
-RenderOptions render_options(const Options& o, CacheVariant variant) {
+RenderOptions render_options(const Options& o, CacheVariant variant, Cluster& cluster) {
   RenderOptions options;
+  options.cluster = &cluster;
   options.threads = o.threads;
   options.cache = variant;
   options.tile = o.tile;
   options.cache_max_bytes = size_t(o.cache_mb) << 20;
-  options.progress = !o.quiet && isatty(STDERR_FILENO);  // a progress line only on a terminal
+  options.progress = !o.quiet && cluster.root() && isatty(STDERR_FILENO);  // a progress line only on a terminal
   options.deterministic = deterministic_mode(o);
   return options;
 }
@@ -117,12 +121,13 @@ void render_frames(const Options& o, const SceneDesc& desc, Renderer& renderer, 
     if (moving) renderer.set_camera(camera_for_frame(desc, f, o.frames, o.orbit));
     RenderStats frame;
     out.last = renderer.render_frame(frame);
+    add_frame(stats, frame);
+    if (!renderer.cluster().root()) continue;  // the frame was assembled on rank 0
     const auto t_write = Clock::now();
     const auto path = frame_path(o.output, f, o.frames);
     with_context("-o", [&] { write_image(path, out.last); });
     out.written.push_back(path);
     stats.write_s += seconds_since(t_write);
-    add_frame(stats, frame);
     out.frames.push_back(frame_to_json(f, frame));
     if (f > 0) out.later_frames_seconds += frame.render_s;
   }
@@ -149,38 +154,89 @@ struct RemoveImagesUnlessDone {
   }
 };
 
+// After a step every rank ran: if it failed anywhere, the lowest failing rank reports its
+// error (naming its rank when there are several) and the others end quietly.
+void settle(Cluster& cluster, const std::exception_ptr& error) {
+  const int failing = cluster.first_failing_rank(error != nullptr);
+  if (failing < 0) return;
+  if (failing != cluster.rank()) throw QuietFailure{};
+  if (cluster.size() == 1) std::rethrow_exception(error);
+  try {
+    std::rethrow_exception(error);
+  } catch (const std::exception& e) {
+    throw AgreedFailure("rank " + std::to_string(cluster.rank()) + ": " + e.what());
+  }
+}
+
+// Every rank's exchange counters at rank 0 (empty for a lone process).
+std::vector<ExchangeStats> gather_rank_stats(Cluster& cluster, const RenderStats& stats) {
+  if (cluster.size() == 1) return {};
+  ExchangeStats mine = cluster.exchange_stats();
+  mine.rank = cluster.rank();
+  mine.records_computed = stats.totals.records_created;
+  return cluster.gather_stats(mine);
+}
+
+uint64_t records_computed(const RenderStats& stats) {
+  if (stats.ranks.empty()) return stats.totals.records_created;
+  uint64_t sum = 0;
+  for (const ExchangeStats& r : stats.ranks) sum += r.records_computed;
+  return sum;
+}
+
 }  // namespace
 
-int run_render(const Options& o) {
+int run_render(const Options& o, Cluster& cluster) {
   const auto t0 = Clock::now();
-  check_output_files(o);
-  const CacheVariant variant = with_context("--cache:", [&] { return parse_cache_variant(o.cache); });
-  SceneDesc desc = load_scene_desc(o.scene, AssetPaths(o.assets));
-  apply_overrides(o, desc);
-  check_combinations(o, desc, variant);
-  // Textures and the output image need the image module: load it while the meshes load (not
-  // before: a refused scene file or option costs no module load).
-  ImageCodecPreload image_module;
-  const Scene scene = load_scene(desc);
+  // Everything that can fail on bad input, on every rank; then the ranks agree whether to go on.
+  std::exception_ptr setup_error;
+  CacheVariant variant = CacheVariant::wf;
+  SceneDesc desc;
+  Scene scene;
+  std::optional<ImageCodecPreload> image_module;
+  try {
+    if (cluster.root()) check_output_files(o);  // only rank 0 writes
+    variant = with_context("--cache:", [&] { return parse_cache_variant(o.cache); });
+    desc = load_scene_desc(o.scene, AssetPaths(o.assets));
+    apply_overrides(o, desc);
+    check_combinations(o, desc, variant);
+    // Textures and the output image need the image module: load it while the meshes load (not
+    // before: a refused scene file or option costs no module load).
+    image_module.emplace();
+    scene = load_scene(desc);
+  } catch (...) {
+    setup_error = std::current_exception();
+  }
+  settle(cluster, setup_error);
+  const bool reports = cluster.root() && !o.quiet;
   RenderStats stats;
   stats.load_s = seconds_since(t0);
-  if (!o.quiet) print_load_notes(scene);
-  for (const auto& w : scene.report.warnings) warn(o, stats, w);
+  if (reports) print_load_notes(scene);
+  if (cluster.root())
+    for (const auto& w : scene.report.warnings) warn(o, stats, w);
 
-  Renderer renderer(scene, desc, render_options(o, variant));  // runs its frames in an arena of o.threads
-  if (renderer.lights().empty()) warn(o, stats, "the scene has no light; the image will be black");
+  std::optional<Renderer> renderer_slot;
   const uint64_t fingerprint = scene_fingerprint(scene);
-  if (!o.cache_in.empty()) {
-    const uint64_t loaded = with_context("--cache-in", [&] { return load_cache(o.cache_in, *renderer.cache(), fingerprint); });
-    if (!o.quiet) std::cerr << "icrender: loaded " << loaded << " records from " << o.cache_in << "\n";
+  try {
+    renderer_slot.emplace(scene, desc, render_options(o, variant, cluster));  // runs its frames in an arena of o.threads
+    if (!o.cache_in.empty()) {
+      const uint64_t loaded =
+          with_context("--cache-in", [&] { return load_cache(o.cache_in, *renderer_slot->cache(), fingerprint); });
+      if (reports) std::cerr << "icrender: loaded " << loaded << " records from " << o.cache_in << "\n";
+    }
+  } catch (...) {
+    setup_error = std::current_exception();
   }
+  settle(cluster, setup_error);
+  Renderer& renderer = *renderer_slot;
+  if (cluster.root() && renderer.lights().empty()) warn(o, stats, "the scene has no light; the image will be black");
 
   // A render of as many threads as cores would share them with the module's load (measured:
   // render_s 0.67 s instead of 0.50 on Cornell at 2 threads): let the load finish first. It has
   // overlapped the scene loading; with a core to spare it overlaps the render as well.
   if (o.threads >= int(std::thread::hardware_concurrency())) {
     const auto t_wait = Clock::now();
-    image_module.finish();
+    image_module->finish();
     stats.module_wait_s = seconds_since(t_wait);
   }
   RayLog ray_log;
@@ -188,6 +244,8 @@ int run_render(const Options& o) {
   FramesOutput out;
   RemoveImagesUnlessDone cleanup{&out.written};
   render_frames(o, desc, renderer, stats, out);
+  stats.ranks = gather_rank_stats(cluster, stats);
+  if (!cluster.root()) return 0;  // rank 0 writes everything
   if (!o.record_rays.empty()) with_context("--record-rays", [&] { ray_log.write(o.record_rays); });
   if (!o.cache_out.empty()) with_context("--cache-out", [&] { save_cache(o.cache_out, renderer.cache()->global(), fingerprint); });
   if (!o.video.empty()) encode_video(o, out.written);
@@ -196,7 +254,8 @@ int run_render(const Options& o) {
   if (!o.quiet)
     std::cerr << "icrender: wrote " << (o.frames > 1 ? std::to_string(o.frames) + " frames to " : "")
               << out.written.back().string() << " (" << out.last.width << "x" << out.last.height << ", "
-              << stats.render_s << " s render, " << stats.totals.records_created << " records)\n";
+              << stats.render_s << " s render, " << records_computed(stats) << " records"
+              << (cluster.size() > 1 ? " over " + std::to_string(cluster.size()) + " ranks" : "") << ")\n";
   return 0;
 }
 

@@ -13,8 +13,8 @@
  * lock is one for all dlopen calls. --version, --help and refusals of bad options never load
  * the module.
  *
- * The module is looked for beside the running executable, then in the build folder it was
- * built in. A missing or broken module is an InputError naming the path tried.
+ * The module is found as core/module.h says; a missing or broken one is an InputError naming
+ * the paths tried.
  */
 #pragma once
 #include <memory>

@@ -30,6 +30,8 @@ constexpr int kOvertureStride = 4;
 
 Renderer::Renderer(const Scene& scene, const SceneDesc& desc, const RenderOptions& options)
     : scene_(scene), settings_(desc.render), options_(options) {
+  if (!options.cluster) own_cluster_ = make_local_cluster();
+  cluster_ = options.cluster ? options.cluster : own_cluster_.get();
   const auto start = Clock::now();
   accel_ = std::make_unique<Accel>(scene);
   accel_seconds_ = seconds_since(start);

@@ -15,6 +15,7 @@
 #include "cache/cache.h"
 #include "gi/context.h"
 #include "film/film.h"
+#include "render/cluster.h"
 #include "render/stats.h"
 #include "scene/scene.h"
 
@@ -27,6 +28,7 @@ struct RenderOptions {
   size_t cache_max_bytes = kDefaultCacheBytes;
   bool progress = false;
   bool deterministic = false;
+  Cluster* cluster = nullptr;  // the ranks sharing the render (render/cluster.h); null: this process alone
 };
 
 class Renderer {
@@ -45,6 +47,7 @@ class Renderer {
   const Camera& camera() const { return *camera_; }
   const RenderSettings& settings() const { return settings_; }
   double accel_build_seconds() const { return accel_seconds_; }
+  Cluster& cluster() { return *cluster_; }
 
  private:
   Film render_frame_in_arena(RenderStats& stats);
@@ -55,6 +58,8 @@ class Renderer {
   std::unique_ptr<Lights> lights_;
   std::unique_ptr<Camera> camera_;
   std::unique_ptr<IrradianceCache> cache_;
+  std::unique_ptr<Cluster> own_cluster_;  // when options.cluster is null
+  Cluster* cluster_ = nullptr;
   double accel_seconds_ = 0;
 };
 

@@ -67,6 +67,18 @@ nlohmann::json stats_to_json(const RenderStats& s) {
     }
     if (s.variant == "wf") j["cas_races"] = s.cache.cas_races;
   }
+  if (!s.ranks.empty()) {
+    // A render shared among ranks: "cache" above is rank 0's; these are every rank's.
+    json ranks = json::array();
+    uint64_t computed = 0;
+    for (const ExchangeStats& r : s.ranks) {
+      computed += r.records_computed;
+      ranks.push_back({{"rank", r.rank}, {"tiles", r.tiles}, {"records_computed", r.records_computed},
+                       {"records_received", r.records_received}, {"bytes_sent", r.bytes_sent}, {"mpi_s", r.mpi_s}});
+    }
+    j["ranks"] = ranks;
+    j["records_computed_all_ranks"] = computed;
+  }
   return j;
 }
 

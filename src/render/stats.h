@@ -11,6 +11,7 @@
 
 #include "cache/cache.h"
 #include "gi/context.h"
+#include "render/cluster.h"
 
 namespace icr {
 
@@ -27,6 +28,7 @@ struct RenderStats {
   size_t triangles = 0, materials = 0, lights = 0, emitter_triangles = 0, degenerate_skipped = 0;
   int width = 0, height = 0, spp = 0;
   std::vector<std::string> warnings;  // the run's warnings as printed, without "icrender: warning: "
+  std::vector<ExchangeStats> ranks;   // per rank, when several ranks shared the render (at rank 0)
 };
 
 // Folds one frame into a run's statistics: times and counters add up; the scene, the cache's
