@@ -12,6 +12,7 @@
  * It publishes nothing: the caller hands the result to publish_records once the pass is over.
  */
 #pragma once
+#include <functional>
 #include <vector>
 
 #include "tasks/pass_context.h"
@@ -21,6 +22,14 @@ namespace icr {
 
 RecordsByTile run_deterministic_pass(const PassContext& pass, const std::vector<Tile>& tiles,
                                      const std::vector<size_t>& which);
+
+// Gives the index of the next tile to render, false once there is none; never called by two
+// threads at once.
+using NextTile = std::function<bool(size_t& index)>;
+
+// The same pass over the tiles that `next_tile` hands out, claimed one at a time as threads
+// free up (a rank of a distributed render takes tiles from a counter shared by all ranks).
+RecordsByTile run_claimed_pass(const PassContext& pass, const std::vector<Tile>& tiles, const NextTile& next_tile);
 
 // 0, 1, ..., count - 1: every tile.
 std::vector<size_t> all_tiles(size_t count);

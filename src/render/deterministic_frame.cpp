@@ -19,19 +19,39 @@ std::vector<int> deterministic_overture_strides(int tile) {
   return strides;
 }
 
-double render_deterministic_frame(const PassContext& final_pass, const std::vector<int>& overture_strides) {
+namespace {
+
+// One pass: this process's tiles (every tile, or the ones this rank claims), then every rank's
+// records of the pass published into the cache in tile order, on every rank alike.
+void run_and_publish(const PassContext& pass, const std::vector<Tile>& tiles, Cluster& cluster) {
+  RecordsByTile records;
+  if (cluster.size() == 1) {
+    records = run_deterministic_pass(pass, tiles, all_tiles(tiles.size()));
+  } else {
+    cluster.begin_tiles(tiles.size());
+    records = run_claimed_pass(pass, tiles, [&cluster](size_t& index) { return cluster.next_tile(index); });
+    cluster.share_records(records);
+  }
+  if (pass.cache) publish_records(*pass.cache, records);
+}
+
+}  // namespace
+
+double render_deterministic_frame(const PassContext& final_pass, const std::vector<int>& overture_strides,
+                                  Cluster& cluster) {
   const auto tiles = make_tiles(final_pass.shading.camera.width(), final_pass.shading.camera.height(), final_pass.tile);
-  const auto which = all_tiles(tiles.size());
   const auto start = Clock::now();
   for (const int stride : overture_strides) {
     PassContext overture = final_pass;
     overture.film = nullptr;
     overture.stride = stride;
     overture.progress = nullptr;
-    publish_records(*final_pass.cache, run_deterministic_pass(overture, tiles, which));
+    run_and_publish(overture, tiles, cluster);
   }
   const double overture_seconds = seconds_since(start);
-  publish_records(*final_pass.cache, run_deterministic_pass(final_pass, tiles, which));
+  run_and_publish(final_pass, tiles, cluster);
+  // Each rank's film holds its own tiles and is black elsewhere: the sum is rank 0's image.
+  if (cluster.size() > 1) cluster.assemble(*final_pass.film);
   return overture_seconds;
 }
 

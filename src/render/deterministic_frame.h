@@ -15,6 +15,7 @@
 #pragma once
 #include <vector>
 
+#include "render/cluster.h"
 #include "tasks/pass_context.h"
 
 namespace icr {
@@ -27,8 +28,11 @@ constexpr int kDeterministicFinestStride = 2;
 std::vector<int> deterministic_overture_strides(int tile);
 
 // Renders final_pass.film: the overture passes at `overture_strides` (none: no overture),
-// then the final pass, publishing each pass's records into final_pass.cache at its end.
+// then the final pass, publishing each pass's records into final_pass.cache (when there is one)
+// at its end. Over several ranks of `cluster`, each pass's tiles are shared out among them and
+// their records gathered before publishing, and rank 0's film ends up the whole image.
 // Returns the overture's seconds.
-double render_deterministic_frame(const PassContext& final_pass, const std::vector<int>& overture_strides);
+double render_deterministic_frame(const PassContext& final_pass, const std::vector<int>& overture_strides,
+                                  Cluster& cluster);
 
 }  // namespace icr

@@ -76,9 +76,11 @@ Film Renderer::render_frame_in_arena(RenderStats& stats) {
   const bool overture = cache_ && settings.overture && settings.bounces > 0;
   const auto start = Clock::now();
   double overture_seconds = 0;
-  if (cache_ && options_.deterministic) {
+  // Ranks share a frame through the deterministic passes, which also work without a cache.
+  const bool in_passes = cluster_->size() > 1 || (cache_ && options_.deterministic);
+  if (in_passes) {
     const auto strides = overture ? deterministic_overture_strides(options_.tile) : std::vector<int>();
-    overture_seconds = render_deterministic_frame(final_pass, strides);
+    overture_seconds = render_deterministic_frame(final_pass, strides, *cluster_);
   } else {
     if (overture) {
       PassContext overture_pass = final_pass;
@@ -98,7 +100,7 @@ Film Renderer::render_frame_in_arena(RenderStats& stats) {
   stats.accel_s = accel_seconds_;
   stats.threads = options_.threads;
   // Without a cache nothing a thread computes reaches another pixel: deterministic either way.
-  stats.deterministic = options_.deterministic || !cache_;
+  stats.deterministic = in_passes || !cache_;
   stats.has_cache = cache_ != nullptr;
   stats.variant = cache_ ? variant_name(cache_->variant()) : "none";
   if (cache_) stats.cache = cache_->stats();
