@@ -64,13 +64,14 @@ struct Render {
   nlohmann::json stats;
 };
 
-Render render(const TempDir& dir, int ranks, const std::string& name, const std::string& options) {
+// Renders into dir/NAME.exr (frames: dir/NAME_0001.exr, ...; then no image is read back).
+Render render(const TempDir& dir, int ranks, const std::string& name, const std::string& options, int frames = 1) {
   const fs::path image = dir.path() / (name + ".exr"), stats = dir.path() / (name + ".json");
   const std::string args = "render " + kScene + " -o " + image.string() + " --stats " + stats.string() + kSmall + options;
   const CliResult r = ranks == 0 ? run_cli(args) : run_mpi(ranks, args);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   if (r.exit_code != 0) return {};
-  return {read_image(image), read_json(stats)};
+  return {frames == 1 ? read_image(image) : Film(), read_json(stats)};
 }
 
 TEST(Mpi, DeterministicImageIsTheOneProcessImageForAnyRankCount) {
@@ -107,8 +108,9 @@ TEST(Mpi, OrbitOverTwoRanksGivesTheFramesOfOneProcess) {
   REQUIRE_MPI();
   TempDir dir;
   const std::string orbit = " --deterministic --frames 3 --orbit";
-  const Render alone = render(dir, 0, "alone", orbit + " --threads 1");
-  const Render shared = render(dir, 2, "np2", orbit + " --threads 1");
+  const Render alone = render(dir, 0, "alone", orbit + " --threads 1", 3);
+  const Render shared = render(dir, 2, "np2", orbit + " --threads 1", 3);
+  EXPECT_EQ(records_computed(shared.stats), records_computed(alone.stats));
   for (int f = 1; f <= 3; ++f) {
     const std::string suffix = "_000" + std::to_string(f) + ".exr";
     EXPECT_TRUE(same_pixels(read_image(dir.path() / ("alone" + suffix)), read_image(dir.path() / ("np2" + suffix))))
