@@ -35,10 +35,20 @@ bool mpi_available() {
   if (!mpi_available()) GTEST_SKIP() << "icrender was built without the MPI module (libopenmpi-dev) " \
                                         "or mpirun is not installed"
 
+// Under AddressSanitizer the ranks run without leak checking: OpenMPI unloads its plugins at
+// MPI_Finalize, and LeakSanitizer then reports their allocations from "<unknown module>",
+// which no suppression can name. The same renderer code runs leak-checked in-process in the
+// other tests.
+#if defined(__SANITIZE_ADDRESS__)
+const std::string kMpiEnv = "env ASAN_OPTIONS=detect_leaks=0:halt_on_error=1 ";
+#else
+const std::string kMpiEnv;
+#endif
+
 // Runs icrender under mpirun with `ranks` processes (as root: CI runs as root; more ranks than
 // cores: this machine has 2).
 CliResult run_mpi(int ranks, const std::string& args) {
-  return run_program("mpirun --allow-run-as-root --oversubscribe -np " + std::to_string(ranks) + " " ICRENDER_BIN,
+  return run_program(kMpiEnv + "mpirun --allow-run-as-root --oversubscribe -np " + std::to_string(ranks) + " " ICRENDER_BIN,
                      args);
 }
 
@@ -118,6 +128,20 @@ TEST(Mpi, OrbitOverTwoRanksGivesTheFramesOfOneProcess) {
   }
 }
 
+TEST(Mpi, ABadSceneEndsEveryRankWithOneErrorLine) {
+  REQUIRE_MPI();
+  TempDir dir;
+  const fs::path image = dir.path() / "out.png";
+  const CliResult r = run_mpi(2, "render " + (dir.path() / "missing.json").string() + " -o " + image.string());
+  EXPECT_NE(r.exit_code, 0);
+  size_t lines = 0;
+  for (size_t at = r.output.find("icrender: error:"); at != std::string::npos; at = r.output.find("icrender: error:", at + 1))
+    ++lines;
+  EXPECT_EQ(lines, 1u) << r.output;
+  EXPECT_NE(r.output.find("rank 0: " + (dir.path() / "missing.json").string()), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(image));
+}
+
 TEST(Mpi, AKilledRankEndsTheRunWithoutAnImage) {
   REQUIRE_MPI();
   TempDir dir;
@@ -127,7 +151,7 @@ TEST(Mpi, AKilledRankEndsTheRunWithoutAnImage) {
   const std::string script = "if [ \"$OMPI_COMM_WORLD_RANK\" = 1 ]; then (sleep 1; kill -9 $$) & fi; exec " +
                              std::string(ICRENDER_BIN) + " " + render_args;
   const auto start = std::chrono::steady_clock::now();
-  const CliResult r = run_program("mpirun --allow-run-as-root --oversubscribe -np 2 sh -c", "'" + script + "'");
+  const CliResult r = run_program(kMpiEnv + "mpirun --allow-run-as-root --oversubscribe -np 2 sh -c", "'" + script + "'");
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_NE(r.exit_code, 0) << r.output;
   EXPECT_LT(seconds, 20.0) << r.output;
