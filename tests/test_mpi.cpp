@@ -1,7 +1,7 @@
 /*
  * test_mpi.cpp: renders shared among MPI ranks (label "mpi"): mpirun -np 1, 2 and 4 give the
- * one-process image bit for bit with --deterministic, and within the image tests' tolerance
- * without it; the ranks together compute at most 1.1x the records of one process (each
+ * one-process image bit for bit with --deterministic, and a free-mode one-process image
+ * within the image tests' tolerance; the ranks together compute at most 1.1x the records of one process (each
  * rank's records reach the others); an orbit over 2 ranks gives one process's frames; a rank
  * killed mid-render ends the run within seconds, non-zero, with no image written.
  * Skipped (saying so) when icrender was built without the MPI module or mpirun is missing.
@@ -105,8 +105,8 @@ TEST(Mpi, DeterministicImageIsTheOneProcessImageForAnyRankCount) {
 TEST(Mpi, FreeModeMatchesOneProcessWithinToleranceAndSharesRecords) {
   REQUIRE_MPI();
   TempDir dir;
-  const Render alone = render(dir, 0, "alone", " --threads 1");
-  const Render shared = render(dir, 2, "np2", " --threads 1");
+  const Render alone = render(dir, 0, "alone", " --free --threads 2");
+  const Render shared = render(dir, 2, "np2", " --free --threads 1");
   // Without sharing each rank would compute about every record: 2x.
   EXPECT_LE(double(records_computed(shared.stats)), 1.1 * double(records_computed(alone.stats)));
   const Vec3 a = alone.film.mean(), b = shared.film.mean();
