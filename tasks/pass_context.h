@@ -23,6 +23,7 @@ struct PassContext {
   int tile = kDefaultTile;
   tbb::enumerable_thread_specific<ThreadStats>* stats = nullptr;
   Progress* progress = nullptr;            // null: no progress display
+  std::vector<uint32_t>* samples_taken = nullptr;  // camera samples of each pixel (row-major); null: not kept
 };
 
 struct Tile {

@@ -3,16 +3,24 @@
  */
 #include "tasks/tile_trace.h"
 
+#include <vector>
+
 #include "core/rng.h"
 #include "core/sampling.h"
+#include "film/pixel_estimate.h"
 #include "gi/path_tracer.h"
 #include "tasks/cached_indirect.h"
 
 namespace icr {
 namespace {
 
-// A 2D sample for stratum i of n (stratified when n is a perfect square, else random).
-void sample_2d(int i, int n, uint32_t scramble, Rng& rng, float& u, float& v) {
+// A 2D sample for stratum i of n (stratified when n is a perfect square, else random); with
+// adaptive sampling, point i of the progressive sequence instead (any prefix is even).
+void sample_2d(int i, int n, uint32_t scramble, Rng& rng, bool progressive, float& u, float& v) {
+  if (progressive) {
+    progressive_2d(uint32_t(i), scramble, u, v);
+    return;
+  }
   const int side = int(std::lround(std::sqrt(double(n))));
   if (side * side == n && side > 1) {
     int sx, sy;
@@ -31,8 +39,9 @@ Vec3 shade_camera_sample(const PassContext& pass, int px, int py, int sample, Th
   const uint32_t pixel_key = uint32_t(py) * uint32_t(ctx.camera.width()) + uint32_t(px);
   Rng rng(pixel_key, uint32_t(sample), 0xca3e + s.seed * 0x9e3779b9u);
   const int spp = s.samples_per_pixel();
+  const bool progressive = s.noise_threshold > 0;
   float jx, jy;
-  sample_2d(sample, spp, pixel_key, rng, jx, jy);
+  sample_2d(sample, spp, pixel_key, rng, progressive, jx, jy);
   const Vec3 dir = ctx.camera.direction(float(px) + jx, float(py) + jy);
   Hit hit;
   if (!ctx.accel.intersect(ctx.camera.eye(), dir, 1e30f, hit, RayKind::primary, stats.rays)) return ctx.lights.sky();
@@ -47,7 +56,7 @@ Vec3 shade_camera_sample(const PassContext& pass, int px, int py, int sample, Th
   const Lights::Sky sky = indirect_follows ? Lights::Sky::via_hemisphere : Lights::Sky::sampled;
   for (int l = 0; l < light_samples; ++l) {
     LightSample ls{};
-    sample_2d(sample * light_samples + l, strata, pixel_key ^ 0x9e3779b9u, rng, ls.u, ls.v);
+    sample_2d(sample * light_samples + l, strata, pixel_key ^ 0x9e3779b9u, rng, progressive, ls.u, ls.v);
     ls.pick = rng.uniform();
     e += ctx.lights.irradiance(sp.p, sp.ns, sp.ng, ls, stats.rays, sky);
   }
@@ -69,6 +78,68 @@ void prime_cache_at(const PassContext& pass, int px, int py, ThreadStats& stats)
   if (max_component(sp.albedo) > 0) cached_indirect(pass, sp, 0, stats);
 }
 
+void record_samples_taken(const PassContext& pass, int x, int y, int count, ThreadStats& stats) {
+  stats.camera_samples += uint64_t(count);
+  if (pass.samples_taken)
+    (*pass.samples_taken)[size_t(y) * size_t(pass.shading.camera.width()) + size_t(x)] = uint32_t(count);
+}
+
+// Every pixel of the tile gets samples_per_pixel() camera samples.
+void trace_fixed(const PassContext& pass, const Tile& tile, ThreadStats& stats) {
+  const int spp = pass.shading.settings.samples_per_pixel();
+  for (int y = tile.y0; y < tile.y1; ++y)
+    for (int x = tile.x0; x < tile.x1; ++x) {
+      PixelEstimate estimate;
+      for (int i = 0; i < spp; ++i) estimate.add(shade_camera_sample(pass, x, y, i, stats));
+      pass.film->at(x, y) = estimate.mean();
+      record_samples_taken(pass, x, y, spp, stats);
+    }
+}
+
+// Adaptive sampling (noise_threshold > 0): the tile's pixels take samples in rounds, the
+// first of adaptive_min_samples(), then adaptive_batch() more each; after a round a pixel goes
+// on while it or one of its neighbours in the tile has not converged. The neighbours matter: a
+// pixel whose first samples all missed a small bright feature (the edge of a light) looks
+// converged, with zero variance, and would keep that bias; a neighbour that saw the feature
+// has not converged and keeps it sampling.
+void trace_adaptive(const PassContext& pass, const Tile& tile, ThreadStats& stats) {
+  const RenderSettings& s = pass.shading.settings;
+  const int spp = s.samples_per_pixel();
+  const int w = tile.x1 - tile.x0, h = tile.y1 - tile.y0;
+  std::vector<PixelEstimate> estimates(size_t(w) * size_t(h));
+  std::vector<uint8_t> active(estimates.size(), 1), converged(estimates.size(), 0);
+  for (int target = adaptive_min_samples(spp); ; target = std::min(spp, target + adaptive_batch(spp))) {
+    for (int j = 0; j < h; ++j)
+      for (int i = 0; i < w; ++i) {
+        const size_t k = size_t(j) * size_t(w) + size_t(i);
+        if (!active[k]) continue;
+        for (int n = estimates[k].count(); n < target; ++n)
+          estimates[k].add(shade_camera_sample(pass, tile.x0 + i, tile.y0 + j, n, stats));
+        converged[k] = estimates[k].converged(s.noise_threshold);
+      }
+    if (target == spp) break;
+    bool any_active = false;
+    for (int j = 0; j < h; ++j)
+      for (int i = 0; i < w; ++i) {
+        bool settled = true;
+        for (int dj = -1; dj <= 1 && settled; ++dj)
+          for (int di = -1; di <= 1 && settled; ++di) {
+            const int ni = i + di, nj = j + dj;
+            if (ni >= 0 && ni < w && nj >= 0 && nj < h) settled = converged[size_t(nj) * size_t(w) + size_t(ni)];
+          }
+        active[size_t(j) * size_t(w) + size_t(i)] = !settled;
+        any_active |= !settled;
+      }
+    if (!any_active) break;
+  }
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) {
+      const PixelEstimate& e = estimates[size_t(j) * size_t(w) + size_t(i)];
+      pass.film->at(tile.x0 + i, tile.y0 + j) = e.mean();
+      record_samples_taken(pass, tile.x0 + i, tile.y0 + j, e.count(), stats);
+    }
+}
+
 }  // namespace
 
 void trace_tile(const PassContext& pass, const Tile& tile) {
@@ -78,14 +149,8 @@ void trace_tile(const PassContext& pass, const Tile& tile) {
       for (int x = tile.x0; x < tile.x1; x += pass.stride) prime_cache_at(pass, x, y, stats);
     return;
   }
-  const RenderSettings& s = pass.shading.settings;
-  const int spp = s.samples_per_pixel();
-  for (int y = tile.y0; y < tile.y1; ++y)
-    for (int x = tile.x0; x < tile.x1; ++x) {
-      Vec3 sum(0);
-      for (int i = 0; i < spp; ++i) sum += shade_camera_sample(pass, x, y, i, stats);
-      pass.film->at(x, y) = sum * (1.0f / float(spp));
-    }
+  if (pass.shading.settings.noise_threshold > 0) trace_adaptive(pass, tile, stats);
+  else trace_fixed(pass, tile, stats);
 }
 
 }  // namespace icr

@@ -74,6 +74,10 @@ void add_render_options(CLI::App& render, Options& o) {
   render.add_option("--gi", o.gi, "indirect light: none, ic (default) or path")->check(CLI::IsMember({"none", "ic", "path"}));
   render.add_option("--bounces", o.bounces, "indirect diffuse bounces (default " + std::to_string(defaults.bounces) + ")")->check(int_in(0, 16));
   render.add_option("--rays-per-record", o.rays_per_record, "hemisphere rays per record (default " + std::to_string(defaults.rays_per_record) + ")")->check(int_in(16, 65536));
+  render.add_option("--noise-threshold", o.noise_threshold,
+                    "adaptive sampling: a pixel stops once its relative standard error is at most T "
+                    "(--spp is then the most it takes; 0, the default: every pixel takes --spp)")
+      ->check(finite_in(0, 1));
   render.add_option("--light-samples", o.light_samples, "area-light samples per camera sample")->check(int_in(1, 4096));
   render.add_option("--accuracy", o.accuracy, "Ward's accuracy a (default " + short_number(defaults.accuracy) + ")")
       ->check(finite_in(1e-4, 2.0));
@@ -105,6 +109,7 @@ void apply_overrides(const Options& o, SceneDesc& desc) {
   if (o.bounces) r.bounces = *o.bounces;
   if (o.rays_per_record) r.rays_per_record = *o.rays_per_record;
   if (o.light_samples) r.light_samples = *o.light_samples;
+  if (o.noise_threshold) r.noise_threshold = *o.noise_threshold;
   if (o.accuracy) r.accuracy = *o.accuracy;
   if (o.min_spacing) r.min_spacing_px = *o.min_spacing;
   if (o.max_spacing) r.max_spacing_px = *o.max_spacing;

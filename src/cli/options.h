@@ -20,7 +20,7 @@ struct Options {
   std::vector<std::string> assets;
   int threads = 1;
   std::optional<int> spp, width, height, bounces, rays_per_record, light_samples;
-  std::optional<float> accuracy, min_spacing, max_spacing;
+  std::optional<float> accuracy, min_spacing, max_spacing, noise_threshold;
   bool overture = false, no_overture = false, no_gradients = false, quiet = false;
   int tile = kDefaultTile;
   int cache_mb = kDefaultCacheMiB;

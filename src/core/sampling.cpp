@@ -43,4 +43,16 @@ void stratum_2d(int i, int n, uint32_t scramble, int& sx, int& sy) {
   sy = int((uint32_t(row) + shift_y) % uint32_t(n));
 }
 
+void progressive_2d(uint32_t i, uint32_t scramble, float& u, float& v) {
+  // R2: the generalised golden ratio's reciprocal powers (Roberts 2018), in 32-bit fixed point so
+  // that point i is exact for any i; the rotation (Cranley-Patterson) decorrelates pixels.
+  constexpr uint32_t kA1 = 3242174889u;  // 2^32 / 1.32471795724474602596
+  constexpr uint32_t kA2 = 2447445413u;  // 2^32 / 1.32471795724474602596^2
+  const uint32_t x = hash_u32(scramble) + i * kA1;
+  const uint32_t y = hash_u32(scramble ^ 0x68bc21ebu) + i * kA2;
+  constexpr float kScale = 1.0f / 4294967296.0f;
+  u = std::min(float(x >> 8) * (kScale * 256.0f), 0x1.fffffep-1f);
+  v = std::min(float(y >> 8) * (kScale * 256.0f), 0x1.fffffep-1f);
+}
+
 }  // namespace icr

@@ -23,4 +23,9 @@ Vec3 uniform_cone(float u, float v, float cos_max);
 // neighbouring pixels do not share stratum order.
 void stratum_2d(int i, int n, uint32_t scramble, int& sx, int& sy);
 
+// Point i of a progressive 2D sequence in [0, 1)^2 (Roberts' R2, rotated per `scramble`): every
+// prefix is spread evenly over the square, so a pixel may stop after any number of samples
+// (adaptive sampling), where stratum_2d's strata are even only once all n*n are taken.
+void progressive_2d(uint32_t i, uint32_t scramble, float& u, float& v);
+
 }  // namespace icr

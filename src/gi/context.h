@@ -25,6 +25,7 @@ struct ThreadStats {
   uint64_t lookups = 0;
   uint64_t interpolated = 0;
   uint64_t records_created = 0;
+  uint64_t camera_samples = 0;     // taken by the final pass's pixels (adaptive sampling takes fewer)
   double record_seconds = 0;
   double interpolate_seconds = 0;  // estimated from a timed 1-in-16 sample of lookups
   ThreadStats& operator+=(const ThreadStats& o) {
@@ -32,6 +33,7 @@ struct ThreadStats {
     lookups += o.lookups;
     interpolated += o.interpolated;
     records_created += o.records_created;
+    camera_samples += o.camera_samples;
     record_seconds += o.record_seconds;
     interpolate_seconds += o.interpolate_seconds;
     return *this;

@@ -69,6 +69,8 @@ Film Renderer::render_frame_in_arena(RenderStats& stats) {
   Progress progress(options_.progress, "render");
   PassContext final_pass{ShadingContext{scene_, *accel_, *lights_, *camera_, settings}, cache_.get(), &film, 1,
                           options_.tile, &thread_stats, &progress};
+  samples_taken_.assign(film.pixels.size(), 0);
+  final_pass.samples_taken = &samples_taken_;
 
   double overture_seconds = 0;
   if (cache_ && settings.overture && settings.bounces > 0) {
@@ -100,6 +102,8 @@ Film Renderer::render_frame_in_arena(RenderStats& stats) {
   stats.width = camera_->width();
   stats.height = camera_->height();
   stats.spp = settings.samples_per_pixel();
+  stats.noise_threshold = settings.noise_threshold;
+  stats.frames = 1;
   return film;
 }
 

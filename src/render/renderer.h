@@ -42,6 +42,9 @@ class Renderer {
   const Camera& camera() const { return *camera_; }
   const RenderSettings& settings() const { return settings_; }
   double accel_build_seconds() const { return accel_seconds_; }
+  // The camera samples each pixel of the last frame took (row-major): spp everywhere unless
+  // adaptive sampling (noise_threshold) stopped some early.
+  const std::vector<uint32_t>& samples_taken() const { return samples_taken_; }
 
  private:
   Film render_frame_in_arena(RenderStats& stats);
@@ -53,6 +56,7 @@ class Renderer {
   std::unique_ptr<Camera> camera_;
   std::unique_ptr<IrradianceCache> cache_;
   double accel_seconds_ = 0;
+  std::vector<uint32_t> samples_taken_;
 };
 
 }  // namespace icr

@@ -3,6 +3,7 @@
  */
 #include "render/stats.h"
 
+#include <algorithm>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -20,12 +21,15 @@ void add_frame(RenderStats& run, const RenderStats& frame) {
   merged.overture_s = run.overture_s + frame.overture_s;
   merged.totals = run.totals;
   merged.totals += frame.totals;
+  merged.frames = run.frames + frame.frames;
   run = merged;
 }
 
 nlohmann::json frame_to_json(int frame, const RenderStats& s) {
   const ThreadStats& t = s.totals;
+  const double pixels = double(s.width) * double(s.height);
   return {{"frame", frame + 1}, {"time_s", s.render_s}, {"records_created", t.records_created}, {"lookups", t.lookups},
+          {"mean_spp", pixels > 0 ? double(t.camera_samples) / pixels : 0.0},
           {"interpolated_share", t.lookups ? double(t.interpolated) / double(t.lookups) : 0.0}};
 }
 
@@ -36,7 +40,10 @@ nlohmann::json stats_to_json(const RenderStats& s) {
   json j;
   j["variant"] = s.variant;
   j["threads"] = s.threads;
-  j["image"] = {{"width", s.width}, {"height", s.height}, {"spp", s.spp}};
+  const double pixels = double(s.width) * double(s.height) * double(std::max(1, s.frames));
+  j["image"] = {{"width", s.width}, {"height", s.height}, {"spp", s.spp}, {"noise_threshold", s.noise_threshold},
+                {"camera_samples", s.totals.camera_samples},
+                {"mean_spp", pixels > 0 ? double(s.totals.camera_samples) / pixels : 0.0}};
   j["render_s"] = s.render_s;
   j["phases"] = {{"load_s", s.load_s}, {"accel_s", s.accel_s}, {"overture_s", s.overture_s},
                  {"render_s", s.render_s}, {"render_cpu_s", s.render_cpu_s}, {"write_s", s.write_s},

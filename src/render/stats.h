@@ -25,6 +25,8 @@ struct RenderStats {
   int threads = 1;
   size_t triangles = 0, materials = 0, lights = 0, emitter_triangles = 0, degenerate_skipped = 0;
   int width = 0, height = 0, spp = 0;
+  int frames = 0;              // frames these statistics cover: 1 for a frame's, summed by add_frame
+  float noise_threshold = 0;   // adaptive sampling's threshold (0: off)
   std::vector<std::string> warnings;  // the run's warnings as printed, without "icrender: warning: "
 };
 

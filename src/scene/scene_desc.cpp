@@ -289,6 +289,7 @@ RenderSettings read_render(const ObjectReader& r) {
   s.overture = r.boolean("overture", s.overture);
   s.gradients = r.boolean("gradients", s.gradients);
   s.path_spp = r.integer("path_spp", s.path_spp);
+  s.noise_threshold = r.number("noise_threshold", s.noise_threshold);
   return s;
 }
 
@@ -336,6 +337,8 @@ void validate_render_settings(const RenderSettings& s, const std::string& where)
   if (!(s.max_spacing_px >= s.min_spacing_px) || s.max_spacing_px > 1e5f)
     fail(where + ".max_spacing: must be at least min_spacing and below 1e5");
   if (s.path_spp < 1 || s.path_spp > 1 << 20) fail(where + ".path_spp: must be in [1, 1048576]");
+  if (!(s.noise_threshold >= 0 && s.noise_threshold <= 1))
+    fail(where + ".noise_threshold: must be in [0, 1] (0: every pixel takes spp samples)");
 }
 
 namespace {
@@ -579,7 +582,7 @@ SceneDesc parse_checked(const std::string& text, const std::filesystem::path& na
   if (r.has("render")) scene.render = read_render(ObjectReader(r.get("render"), r.path("render"),
                                                              {"spp", "light_samples", "gi", "bounces", "rays_per_record",
                                                               "accuracy", "min_spacing", "max_spacing", "overture",
-                                                              "gradients", "path_spp"}));
+                                                              "gradients", "path_spp", "noise_threshold"}));
   validate_render_settings(scene.render, r.path("render"));
   return scene;
 }

@@ -58,6 +58,10 @@ struct RenderSettings {
   bool overture = true;
   bool gradients = true;          // false: interpolate without gradients (for comparisons)
   int path_spp = 64;              // samples per pixel for --gi path
+  // Adaptive sampling: 0 gives every pixel samples_per_pixel(); T > 0 stops a pixel once the
+  // standard error of its mean luminance is at most T times that mean (film/pixel_estimate.h),
+  // samples_per_pixel() being the most it takes.
+  float noise_threshold = 0;
   uint32_t seed = 0;              // varies every random stream (independent renders of one scene)
 
   // Camera samples per pixel of the mode in use: the path tracer has its own count.

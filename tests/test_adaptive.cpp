@@ -1,0 +1,121 @@
+/*
+ * test_adaptive.cpp: adaptive pixel sampling (--noise-threshold): the pixel estimate's
+ * standard error and stopping rule, the progressive sample sequence, and renders in which a
+ * flat region stops early, edges take more samples and the image mean stays within 0.5% of
+ * the fixed-spp image.
+ */
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "core/sampling.h"
+#include "film/pixel_estimate.h"
+#include "render_support.h"
+#include "support.h"
+
+namespace icr::test {
+namespace {
+
+TEST(PixelEstimate, ConstantSamplesConvergeAtOnceAndKeepTheirMean) {
+  PixelEstimate e;
+  e.add(Vec3(0.3f));
+  EXPECT_FALSE(e.converged(0.01));  // one sample says nothing about noise
+  e.add(Vec3(0.3f));
+  EXPECT_TRUE(e.converged(0.01));
+  EXPECT_FLOAT_EQ(e.mean().y, 0.3f);
+}
+
+TEST(PixelEstimate, StandardErrorIsSigmaOverRootN) {
+  // Luminance 0 and 1 alternately: sample variance n/(4(n-1)), so SE = sqrt(1/(4(n-1))).
+  PixelEstimate e;
+  for (int i = 0; i < 64; ++i) e.add(Vec3(float(i % 2)));
+  EXPECT_NEAR(e.standard_error(), std::sqrt(1.0 / (4.0 * 63.0)), 1e-9);
+  EXPECT_FALSE(e.converged(0.05));  // SE 0.063 against 0.05 * 0.5
+  EXPECT_TRUE(e.converged(0.13));
+}
+
+TEST(PixelEstimate, DarkPixelsAreJudgedAgainstTheFloor) {
+  PixelEstimate e;
+  for (int i = 0; i < 16; ++i) e.add(Vec3(i % 2 ? 0.002f : 0.0f));
+  EXPECT_TRUE(e.converged(0.01));  // SE 2.6e-4 < 0.01 * kDarkFloor
+}
+
+TEST(ProgressiveSequence, EveryPrefixCoversTheSquareEvenly) {
+  // The first 16 points of any pixel's sequence fall in at least 12 of the 4x4 cells (random
+  // points would average 10.3), and the first 64 in at least 48 of the 8x8 cells (random: 40.7).
+  for (uint32_t scramble : {0u, 7u, 123456u}) {
+    for (int side : {4, 8}) {
+      std::vector<int> cells(size_t(side * side), 0);
+      for (int i = 0; i < side * side; ++i) {
+        float u, v;
+        progressive_2d(uint32_t(i), scramble, u, v);
+        ASSERT_GE(u, 0.0f);
+        ASSERT_LT(u, 1.0f);
+        ASSERT_GE(v, 0.0f);
+        ASSERT_LT(v, 1.0f);
+        ++cells[size_t(int(v * float(side)) * side + int(u * float(side)))];
+      }
+      int covered = 0;
+      for (int c : cells) covered += c > 0;
+      EXPECT_GE(covered, side * side * 3 / 4) << "scramble " << scramble << ", " << side << "x" << side;
+    }
+  }
+}
+
+struct AdaptiveRender {
+  Film film;
+  std::vector<uint32_t> samples;
+  RenderStats stats;
+};
+
+AdaptiveRender render_cornell(float noise_threshold) {
+  SceneDesc desc = load_desc(source_dir() / "scenes" / "cornell.json");
+  desc.camera.width = 96;
+  desc.camera.height = 64;
+  desc.render.spp = 64;
+  desc.render.noise_threshold = noise_threshold;
+  const Scene scene = load_scene(desc);
+  RenderOptions options;
+  options.threads = 2;
+  Renderer renderer(scene, desc, options);
+  AdaptiveRender out;
+  out.film = renderer.render_frame(out.stats);
+  out.samples = renderer.samples_taken();
+  return out;
+}
+
+TEST(AdaptiveRender, FlatRegionsStopEarlyEdgesTakeMoreAndTheMeanHolds) {
+  const AdaptiveRender fixed = render_cornell(0);
+  const AdaptiveRender adaptive = render_cornell(0.05f);
+  const int w = fixed.film.width, h = fixed.film.height;
+  for (uint32_t n : fixed.samples) ASSERT_EQ(n, 64u);
+  EXPECT_LT(adaptive.stats.totals.camera_samples, fixed.stats.totals.camera_samples * 3 / 4);
+
+  // Edges and flat regions, told apart by the converged (fixed) image's luminance steps.
+  double edge_samples = 0, flat_samples = 0;
+  int edges = 0, flats = 0;
+  for (int y = 1; y + 1 < h; ++y)
+    for (int x = 1; x + 1 < w; ++x) {
+      const float l = luminance(fixed.film.at(x, y));
+      const float step = std::max(std::fabs(luminance(fixed.film.at(x + 1, y)) - luminance(fixed.film.at(x - 1, y))),
+                                  std::fabs(luminance(fixed.film.at(x, y + 1)) - luminance(fixed.film.at(x, y - 1))));
+      const double n = adaptive.samples[size_t(y) * size_t(w) + size_t(x)];
+      if (step > 0.5f * std::max(l, 0.05f)) {
+        edge_samples += n;
+        ++edges;
+      } else if (step < 0.02f * std::max(l, 0.05f)) {
+        flat_samples += n;
+        ++flats;
+      }
+    }
+  ASSERT_GT(edges, 20);
+  ASSERT_GT(flats, 200);
+  EXPECT_GT(edge_samples / edges, 1.5 * flat_samples / flats)
+      << "edges " << edge_samples / edges << " samples, flat " << flat_samples / flats;
+
+  const Vec3 a = fixed.film.mean(), b = adaptive.film.mean();
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(b[c], a[c], 0.005 * a[c]) << "channel " << c;
+}
+
+}  // namespace
+}  // namespace icr::test
