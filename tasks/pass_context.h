@@ -26,6 +26,7 @@ struct PassContext {
   tbb::enumerable_thread_specific<ThreadStats>* stats = nullptr;
   Progress* progress = nullptr;            // null: no progress display
   TileRecords* tile_records = nullptr;     // deterministic pass: this tile's records; null: free mode
+  std::vector<uint32_t>* samples_taken = nullptr;  // camera samples of each pixel (row-major); null: not kept
 };
 
 struct Tile {

@@ -48,6 +48,9 @@ class Renderer {
   const RenderSettings& settings() const { return settings_; }
   double accel_build_seconds() const { return accel_seconds_; }
   Cluster& cluster() { return *cluster_; }
+  // The camera samples each pixel of the last frame took (row-major): spp everywhere unless
+  // adaptive sampling (noise_threshold) stopped some early.
+  const std::vector<uint32_t>& samples_taken() const { return samples_taken_; }
 
  private:
   Film render_frame_in_arena(RenderStats& stats);
@@ -61,6 +64,7 @@ class Renderer {
   std::unique_ptr<Cluster> own_cluster_;  // when options.cluster is null
   Cluster* cluster_ = nullptr;
   double accel_seconds_ = 0;
+  std::vector<uint32_t> samples_taken_;
 };
 
 }  // namespace icr

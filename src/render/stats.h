@@ -27,6 +27,8 @@ struct RenderStats {
   bool deterministic = false;  // rendered by deterministic passes (or without a cache)
   size_t triangles = 0, materials = 0, lights = 0, emitter_triangles = 0, degenerate_skipped = 0;
   int width = 0, height = 0, spp = 0;
+  int frames = 0;              // frames these statistics cover: 1 for a frame's, summed by add_frame
+  float noise_threshold = 0;   // adaptive sampling's threshold (0: off)
   std::vector<std::string> warnings;  // the run's warnings as printed, without "icrender: warning: "
   std::vector<ExchangeStats> ranks;   // per rank, when several ranks shared the render (at rank 0)
 };
