@@ -233,8 +233,10 @@ int run_render(const Options& o, Cluster& cluster) {
 
   // A render of as many threads as cores would share them with the module's load (measured:
   // render_s 0.67 s instead of 0.50 on Cornell at 2 threads): let the load finish first. It has
-  // overlapped the scene loading; with a core to spare it overlaps the render as well.
-  if (o.threads >= int(std::thread::hardware_concurrency())) {
+  // overlapped the scene loading; with a core to spare it overlaps the render as well. Ranks of
+  // a distributed render always wait: ranks that share a machine share its cores (measured: 2
+  // ranks of 1 thread on 2 cores, Cornell's render_s 1.31 s against 1.19 for one process).
+  if (o.threads >= int(std::thread::hardware_concurrency()) || cluster.size() > 1) {
     const auto t_wait = Clock::now();
     image_module->finish();
     stats.module_wait_s = seconds_since(t_wait);
