@@ -23,9 +23,8 @@
  * Frame 1's image differs from frame 2's, which is why frame 2, not frame 1, is the reference.
  * (Mixing the settings would not be exact: an overture over the cache of a run without one
  * looks up at pixel centres that no camera sample hit, and may create records there. Nor
- * would mixing modes: a still image is deterministic by default and an animation free, and
- * their overtures sample different pixels; so both runs name the mode, and the check runs in
- * each. In the deterministic mode the same holds at any thread count; one thread keeps the
+ * would mixing modes: the deterministic and free overtures sample different pixels; so both
+ * runs name the mode, and the check runs in each. In the deterministic mode the same holds at any thread count; one thread keeps the
  * free mode's order of work fixed.)
  * Also: a cache file made for another scene (a moved mesh) is refused, naming the file.
  */

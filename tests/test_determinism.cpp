@@ -11,8 +11,7 @@
  *    identical at 1 and 2 threads.
  *  - The renders really use the deterministic passes: the free mode at 2 threads computes
  *    records in another order, so its saved cache differs from the deterministic one.
- *  - --stats says "deterministic": true or false; without --deterministic or --free, one frame
- *    is deterministic and an animation free.
+ *  - --stats says "deterministic": true or false; without --deterministic every render is free.
  * Tiny images (80x60, one camera sample, 64 hemisphere rays) keep the whole file near a second.
  */
 #include <gtest/gtest.h>
@@ -196,7 +195,7 @@ TEST(Deterministic, StatsSayWhetherTheRenderWasDeterministic) {
                            (dir.path() / "stats.json").string();
   // The mode given, else deterministic for one frame and free for animations (render_command.cpp).
   const std::pair<const char*, bool> modes[] = {
-      {"--deterministic", true}, {"--free", false}, {"", true}, {"--frames 2", false}, {"--frames 2 --deterministic", true}};
+      {"--deterministic", true}, {"--free", false}, {"", false}, {"--frames 2", false}, {"--frames 2 --deterministic", true}};
   for (const auto& [mode, deterministic] : modes) {
     const auto result = test::run_cli_in_process("render " + base + " " + mode);
     ASSERT_EQ(result.exit_code, 0) << result.output;

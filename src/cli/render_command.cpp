@@ -77,12 +77,10 @@ void warn(const Options& o, RenderStats& stats, const std::string& warning) {
   if (!o.quiet) std::cerr << "icrender: warning: " << stats.warnings.back() << "\n";
 }
 
-// --deterministic or --free when given; otherwise deterministic for a still image (it costs a few
-// percent: perf/results/determinism.md) and free for animations, whose frame rate is the point.
-bool deterministic_mode(const Options& o) {
-  if (o.deterministic || o.free) return o.deterministic;
-  return o.frames == 1;
-}
+// --deterministic when given; free otherwise. Determinism costs 2-15% on diffuse scenes but
+// 1.2-2.5x where mirrors and glossy surfaces make most records in the final pass, whose tiles
+// cannot share them (perf/results/determinism.md): above the 10% that would make it the default.
+bool deterministic_mode(const Options& o) { return o.deterministic && !o.free; }
 
 RenderOptions render_options(const Options& o, CacheVariant variant, Cluster& cluster) {
   RenderOptions options;
