@@ -68,14 +68,20 @@ Vec3 shade_camera_sample(const PassContext& pass, int px, int py, int sample, Th
   return camera_path_radiance(ctx, ctx.camera.eye(), dir, diffuse_irradiance, events_key, stats.rays);
 }
 
-// Overture: only what the cache needs at a camera hit, nothing on film.
+// Overture: only what the cache needs at the diffuse vertices of a pixel-centre camera path
+// (its first hit, and through mirrors, glass and glossy lobes the hits beyond: sample 0's
+// chain), nothing on film. Without the vertices beyond, every record behind a specular surface
+// would be made in the final pass, where a deterministic pass's tiles cannot share them.
 void prime_cache_at(const PassContext& pass, int px, int py, ThreadStats& stats) {
   const ShadingContext& ctx = pass.shading;
   const Vec3 dir = ctx.camera.direction(float(px) + 0.5f, float(py) + 0.5f);
-  Hit hit;
-  if (!ctx.accel.intersect(ctx.camera.eye(), dir, 1e30f, hit, RayKind::primary, stats.rays)) return;
-  const SurfacePoint sp = make_surface(ctx.scene, hit, dir);
-  if (max_component(sp.albedo) > 0) cached_indirect(pass, sp, 0, stats);
+  const auto prime = [&](const SurfacePoint& sp, float chain_length) {
+    cached_indirect(pass, sp, 0, stats, chain_length);
+    return Vec3(0);
+  };
+  const uint32_t pixel_key = uint32_t(py) * uint32_t(ctx.camera.width()) + uint32_t(px);
+  const uint32_t events_key = hash_combine(hash_combine(pixel_key, 0u), ctx.settings.seed);
+  camera_path_radiance(ctx, ctx.camera.eye(), dir, prime, events_key, stats.rays);
 }
 
 void record_samples_taken(const PassContext& pass, int x, int y, int count, ThreadStats& stats) {
