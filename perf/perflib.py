@@ -4,7 +4,7 @@
   `parse_args()`, `use_build()`, `output_base()`, `require_binary()`, `require_tool()`,
   `require_program()` (a Debian package's program, e.g. perf or povray), `pyplot()` (matplotlib,
   or how to install it).
-- Scenes: `SCENES` (the paper's scenes and their stand-ins), `select_scenes()`, `missing_meshes()` /
+- Scenes: `SCENES` (the paper's scenes and their stand-ins), `shipped_scenes()` (scenes/*.json), `select_scenes()`, `missing_meshes()` /
   `scene_available()` (mesh files resolved like the renderer does).
 - Rendering: `render()` (one `icrender render` with --stats, in the free mode unless the arguments
   say --deterministic; returns the stats JSON plus the process's CPU and wall seconds), `interleaved()` (configurations rendered round by round in a
@@ -25,6 +25,7 @@ write `NAME-quick*` beside the full `NAME*` files."""
 import argparse
 import csv
 import datetime
+import glob
 import json
 import os
 import platform
@@ -141,6 +142,12 @@ def pyplot():
 
 
 # --- Scenes ------------------------------------------------------------------------------------
+
+def shipped_scenes():
+    """{name: scene file relative to the repository root} for every scenes/*.json, named by its stem."""
+    paths = sorted(glob.glob(os.path.join(ROOT, "scenes", "*.json")))
+    return {os.path.splitext(os.path.basename(p))[0]: os.path.relpath(p, ROOT) for p in paths}
+
 
 def select_scenes(wanted, scenes=None):
     """The entries of `scenes` (default SCENES) named in `wanted` (a comma-separated string or a
