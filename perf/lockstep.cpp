@@ -4,7 +4,7 @@
  * (--stills: perf/table1, perf/speedup).
  *
  *   icrender-lockstep SCENE.json --variants lck,lw,wf --threads N --frames F [--orbit]
- *                     [--width W --height H] [--spp N] [--assets DIR]... --json OUT.json
+ *                     [--width W --height H] [--spp N] [--walk-lookups] [--assets DIR]... --json OUT.json
  *   icrender-lockstep SCENE.json --stills --configs tra-1,lck-1,...,wf-8 --rounds R
  *                     [--width W --height H] [--spp N] [--assets DIR]... --json OUT.json
  *
@@ -51,7 +51,7 @@ struct Options {
   std::vector<std::string> assets;
   int threads = 2, frames = 100, rounds = 3;
   std::optional<int> width, height, spp;
-  bool orbit = false, stills = false;
+  bool orbit = false, stills = false, walk_lookups = false;
 };
 
 // What one renderer of the benchmark is: a cache variant at a thread count, and its label.
@@ -126,6 +126,7 @@ SceneDesc load_desc(const Options& o) {
   if (o.width) desc.camera.width = *o.width;
   if (o.height) desc.camera.height = *o.height;
   if (o.spp) desc.render.spp = *o.spp;
+  if (o.walk_lookups) desc.render.pixel_candidates = false;
   validate_camera(desc.camera, "camera");
   if (desc.render.gi != GiMode::ic) fail(o.scene + ": render.gi must be ic: the benchmark compares caches");
   return desc;
@@ -228,5 +229,6 @@ int main(int argc, char** argv) {
   app.add_option("--height", o.height, "image height in pixels")->check(CLI::Range(1, 16384));
   app.add_option("--spp", o.spp, "camera samples per pixel")->check(CLI::Range(1, 65536));
   app.add_option("--assets", o.assets, "folder searched for meshes (repeatable)");
+  app.add_flag("--walk-lookups", o.walk_lookups, "every camera sample walks the octree, as icrender --walk-lookups");
   return icr::perf::tool_main(app, "icrender-lockstep", argc, argv, [&] { return run(o); });
 }

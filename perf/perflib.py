@@ -255,6 +255,21 @@ def free_unless_asked(binary, args):
     return ["--free"] if _KNOWS_FREE[binary] else []
 
 
+_KNOWS_WALK = {}
+
+
+def paper_lookups(tool):
+    """["--walk-lookups"] where the tool has it: the paper's protocol, which the lockstep
+    benchmarks (Table 1, Figure 1, the orbits, perf/speedup) keep, is one read of the shared
+    cache per camera sample. icrender's default answers a pixel's samples from one gathered
+    candidate set instead (one read per pixel), which would hide most of what the variants'
+    access control costs; perf/lookups measures that saving on its own."""
+    if tool not in _KNOWS_WALK:
+        r = subprocess.run([tool, "--help"], capture_output=True, text=True)
+        _KNOWS_WALK[tool] = "--walk-lookups" in r.stdout
+    return ["--walk-lookups"] if _KNOWS_WALK[tool] else []
+
+
 def lockstep(scene, variants, threads, args, out_dir):
     """Runs an animation with every variant frame by frame in one process (perf/lockstep.cpp):
     frame f of each variant within a second of the others. Returns {variant: stats} shaped like
@@ -263,7 +278,7 @@ def lockstep(scene, variants, threads, args, out_dir):
     require_tool(LOCKSTEP)
     out = os.path.join(out_dir, "lockstep.json")
     cmd = [LOCKSTEP, os.path.join(ROOT, scene), "--json", out, "--threads", str(threads),
-           "--variants", ",".join(variants)] + list(args)
+           "--variants", ",".join(variants)] + paper_lookups(LOCKSTEP) + list(args)
     result = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
     if result.returncode != 0:
         raise RenderError("perf: %s failed (exit %d): %s" % (" ".join(cmd), result.returncode, result.stderr.strip()))
@@ -293,7 +308,7 @@ def lockstep_stills(scene, configs, rounds, args, out_dir, progress=True):
     require_tool(LOCKSTEP)
     out = os.path.join(out_dir, "stills.json")
     cmd = [LOCKSTEP, os.path.join(ROOT, scene), "--stills", "--json", out, "--rounds", str(rounds),
-           "--configs", ",".join(configs)] + list(args)
+           "--configs", ",".join(configs)] + paper_lookups(LOCKSTEP) + list(args)
     result = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=None if progress else subprocess.PIPE, text=True,
                             cwd=ROOT)
     if result.returncode != 0:

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "core/clock.h"
 #include "tasks/cache_insert.h"
@@ -41,15 +42,44 @@ bool lookup(const PassContext& pass, const SurfacePoint& sp, uint32_t level, Vec
   return true;
 }
 
+float candidate_reach(const PassContext& pass, const SurfacePoint& sp, float chain_length) {
+  const Camera& camera = pass.shading.camera;
+  float pixel = camera.pixel_footprint(sp.p);
+  if (chain_length > 0) pixel = std::max(pixel, camera.pixel_footprint_at(chain_length));
+  // A surface seen at a grazing angle stretches the pixel along it by 1 / cos (up to 2x here:
+  // a larger ball answers more samples but gives every lookup more candidates; measured best).
+  const float facing = chain_length > 0 ? 1.0f : std::fabs(dot(normalize(sp.p - camera.eye()), sp.ng));
+  return kCandidateReachPixels * pixel / std::max(facing, 0.5f);
+}
+
+// The same lookup answered from the pixel's candidate set, gathering it first where it is
+// empty or stale; a point it does not cover walks the octree.
+bool lookup_nearby(const PassContext& pass, const SurfacePoint& sp, uint32_t level, float chain_length,
+                   CandidateSet& nearby, ThreadStats& stats, Vec3& e) {
+  if (!nearby.valid()) {
+    pass.cache->gather(sp.p, candidate_reach(pass, sp, chain_length), level, nearby);
+    ++stats.candidate_gathers;
+  }
+  if (!nearby.covers(sp.p, level)) return lookup(pass, sp, level, e);
+  ++stats.candidate_lookups;
+  if (!pass.tile_records) return nearby.interpolate(sp.p, sp.ns, e);
+  IrradianceSum sum;
+  nearby.accumulate(sp.p, sp.ns, sum);
+  pass.tile_records->accumulate(sp.p, sp.ns, level, pass.cache->global().accuracy(), sum);
+  if (!sum.found()) return false;
+  e = sum.estimate();
+  return true;
+}
+
 }  // namespace
 
 Vec3 cached_indirect(const PassContext& pass, const SurfacePoint& sp, uint32_t level, ThreadStats& stats,
-                     float chain_length) {
+                     float chain_length, CandidateSet* nearby) {
   Vec3 e;
   const bool timed = (stats.lookups & 15) == 0;  // time 1 lookup in 16: clock reads cost more than a hit
   const auto start = timed ? Clock::now() : Clock::time_point();
   ++stats.lookups;
-  const bool found = lookup(pass, sp, level, e);
+  const bool found = nearby ? lookup_nearby(pass, sp, level, chain_length, *nearby, stats, e) : lookup(pass, sp, level, e);
   if (timed) {
     const double seconds = seconds_since(start) - clock_overhead_seconds();
     stats.interpolate_seconds += 16 * std::max(0.0, seconds);
@@ -67,6 +97,9 @@ Vec3 cached_indirect(const PassContext& pass, const SurfacePoint& sp, uint32_t l
   Record record = evaluate_irradiance(pass, sp, level, deeper_bounces ? &deeper : nullptr);
   record.level = level;
   cache_insert(pass, record, chain_length);
+  // The new record lies where the pixel's next samples look. (A deterministic pass keeps it
+  // with the tile's records, which every lookup reads anyway.)
+  if (nearby && !pass.tile_records) nearby->invalidate();
   ++stats.records_created;  // still this thread: the evaluation ran isolated
   stats.record_seconds += seconds_since(record_start);
   return record.irradiance;

@@ -76,6 +76,74 @@ TEST(Octree, LookupsFindWhatABruteForceScanFinds) {
   EXPECT_GT(hits, 5000) << "the queries should mostly hit";
 }
 
+// A candidate set gathered for a ball answers every lookup inside the ball as the octree does:
+// the same hit or miss, and the same estimate up to summation order (candidates.h).
+TEST(Octree, GatheredCandidatesAnswerAsTheOctreeDoes) {
+  const float accuracy = 0.3f;
+  Octree tree(Vec3(0), Vec3(1), size_t(256) << 20, accuracy);
+  OctreeCounters counters;
+  Rng rng(17, 3);
+  std::vector<Record> records;
+  for (int i = 0; i < 4000; ++i) {
+    records.push_back(random_record(rng, uint32_t(i % 2)));
+    tree.insert(records.back(), counters);
+  }
+  CandidateSet set;
+  int hits = 0, misses = 0, answered = 0;
+  for (int b = 0; b < 2000; ++b) {
+    const Record& near = records[size_t(rng.uniform() * float(records.size())) % records.size()];
+    // Balls of a pixel's size and up to several records' reach, most around a record's centre.
+    const Vec3 centre = near.position + Vec3(rng.uniform() - 0.5f, rng.uniform() - 0.5f, rng.uniform() - 0.5f) *
+                                            (b % 4 == 0 ? near.radius : 0.2f * near.radius);
+    const float reach = (b % 8 == 0 ? 0.05f : 0.1f * near.radius) * std::pow(rng.uniform(), 2.0f);
+    const uint32_t level = near.level;
+    set.reset(centre, reach, level, accuracy);
+    tree.gather(centre, reach, level, set);
+    set.end_tier();
+    std::set<size_t> distinct;
+    for (int q = 0; q < 10; ++q) {
+      // Points anywhere in the ball, its surface included (the farthest a set may serve).
+      Vec3 offset = Vec3(rng.uniform() - 0.5f, rng.uniform() - 0.5f, rng.uniform() - 0.5f);
+      offset = length(offset) > 0 ? normalize(offset) * (q == 0 ? reach : reach * rng.uniform()) : Vec3(0);
+      const Vec3 x = centre + offset;
+      if (!set.covers(x, level)) continue;  // rounding at the surface
+      ++answered;
+      const Vec3 n = q % 4 == 0 ? normalize(Vec3(rng.uniform(), rng.uniform(), rng.uniform()) + Vec3(0.01f)) : near.normal;
+      Vec3 expected, found;
+      const bool expect_hit = tree.interpolate(x, n, level, expected);
+      ASSERT_EQ(set.interpolate(x, n, found), expect_hit) << "ball " << b << " query " << q;
+      if (!expect_hit) {
+        ++misses;
+        continue;
+      }
+      ++hits;
+      for (int c = 0; c < 3; ++c) ASSERT_NEAR(found[c], expected[c], 1e-4f * (1 + std::fabs(expected[c]))) << "ball " << b;
+    }
+  }
+  EXPECT_GT(answered, 15000);
+  EXPECT_GT(hits, 5000) << "the queries should mostly hit";
+  EXPECT_GT(misses, 50) << "some queries should miss (the test must see both answers)";
+}
+
+// The set lists each record once, although a record is listed in up to 8 nodes of its depth.
+TEST(Octree, AGatherListsEachRecordOnce) {
+  Octree tree(Vec3(0), Vec3(1), size_t(64) << 20, 0.5f);
+  OctreeCounters counters;
+  Record r;
+  r.position = Vec3(0.5f);  // on the centre of the root: its sphere meets all eight octants
+  r.normal = Vec3(0, 1, 0);
+  r.radius = 0.2f;
+  tree.insert(r, counters);
+  CandidateSet set;
+  set.reset(Vec3(0.5f), 0.3f, 0, 0.5f);
+  tree.gather(Vec3(0.5f), 0.3f, 0, set);
+  set.end_tier();
+  EXPECT_EQ(set.size(), 1u);
+  set.reset(Vec3(0.5f), 0.3f, 1, 0.5f);
+  tree.gather(Vec3(0.5f), 0.3f, 1, set);  // another bounce level: none
+  EXPECT_EQ(set.size(), 0u);
+}
+
 TEST(Octree, AWalkSeesEveryRecordOnce) {
   Octree tree(Vec3(0), Vec3(1), size_t(64) << 20, 0.25f);
   OctreeCounters counters;

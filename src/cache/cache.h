@@ -54,6 +54,10 @@ class IrradianceCache {
   // Adds the weighted sum of the globally visible records at (x, n) to `sum` (deterministic
   // passes: the shared cache is read-only while they run, and they add their tile's own records).
   virtual void accumulate(Vec3 x, Vec3 n, uint32_t level, IrradianceSum& sum) = 0;
+  // Fills `out` afresh with every record a lookup of `level` anywhere in the ball (centre,
+  // reach) could use, tiered as this variant's lookup reads its stores (candidates.h). One
+  // read of the cache, guarded as a lookup is: the set's lookups then need no access at all.
+  virtual void gather(Vec3 centre, float reach, uint32_t level, CandidateSet& out) = 0;
   // Stores a record where every thread sees it at once; called with no lookup or insert in
   // flight, from one thread (the end of a deterministic pass, loading a cache file).
   virtual void publish(const Record& record) { insert(record); }

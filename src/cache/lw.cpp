@@ -32,6 +32,14 @@ class LwCache final : public IrradianceCache {
     const Local& local = locals_.local();
     if (local.tree) local.tree->accumulate(x, n, level, sum);
   }
+  void gather(Vec3 centre, float reach, uint32_t level, CandidateSet& out) override {
+    out.reset(centre, reach, level, config_.accuracy);
+    global_->gather(centre, reach, level, out);  // read-only while any lookup runs (see lookup)
+    out.end_tier();
+    const Local& local = locals_.local();
+    if (local.tree) local.tree->gather(centre, reach, level, out);
+    out.end_tier();  // consulted only where the global tier has no valid record, as in lookup
+  }
   // Straight into the global cache: the caller runs alone (cache.h).
   void publish(const Record& r) override {
     global_->insert(r, merge_counters_);

@@ -3,6 +3,9 @@
  */
 #include "cache/octree.h"
 
+#include <algorithm>
+#include <vector>
+
 namespace icr {
 namespace {
 
@@ -161,6 +164,53 @@ void Octree::accumulate(Vec3 x, Vec3 n, uint32_t level, IrradianceSum& sum) cons
     center = child_center(center, half, octant);
     half *= 0.5f;
   }
+}
+
+void Octree::gather(Vec3 centre, float reach, uint32_t level, CandidateSet& out) const {
+  // Every node whose cube meets the ball's box: a record whose sphere reaches a point q of the
+  // ball is listed in the node of its depth that contains q (insert_below's overlap rule), and
+  // every ancestor of that node contains q too. A lookup outside the root cube descends as if
+  // from the nearest point inside it (octant_of), so the box is clamped to the root cube.
+  const Vec3 root_lo = lo(), root_hi = hi();
+  const Vec3 box_lo = vmin(vmax(centre - Vec3(reach), root_lo), root_hi);
+  const Vec3 box_hi = vmin(vmax(centre + Vec3(reach), root_lo), root_hi);
+  const float accuracy = accuracy_;
+  std::vector<uint32_t>& ids = out.gather_scratch();
+  ids.clear();
+  // Plain floats, not Vec3: Vec3's default member initializers would zero the whole stack on
+  // every gather (6.5 KB; measured: a third of the gather's time).
+  struct Visit {
+    uint32_t node;
+    float x, y, z, half;
+    Vec3 center() const { return {x, y, z}; }
+  };
+  Visit stack[8 * (kMaxDepth + 1)];  // 7 siblings per level plus one: it never fills
+  int top = 0;
+  stack[top++] = {root_, root_center_.x, root_center_.y, root_center_.z, root_half_};
+  while (top > 0) {
+    const Visit v = stack[--top];
+    for_each_entry(v.node, [&](const NodeEntry& entry, uint32_t id) {
+      const Vec3 d = centre - Vec3(entry.x, entry.y, entry.z);
+      const float limit = accuracy * entry.radius + reach;
+      if (dot(d, d) >= limit * limit) return;
+      if (records_.block_of(id).level[id % RecordBlock::kSize] == level) ids.push_back(id);
+    });
+    const NodeBlock& b = nodes_.block_of(v.node);
+    for (int octant = 0; octant < 8; ++octant) {
+      // acquire: pairs with the attaching CAS, so the child's zeroed lists are visible.
+      const uint32_t child = b.child[v.node % NodeBlock::kSize][octant].load(std::memory_order_acquire);
+      if (!child) continue;
+      const Vec3 c = child_center(v.center(), v.half, octant);
+      const float h = v.half * 0.5f;
+      const bool meets = box_lo.x <= c.x + h && box_hi.x >= c.x - h && box_lo.y <= c.y + h && box_hi.y >= c.y - h &&
+                         box_lo.z <= c.z + h && box_hi.z >= c.z - h;
+      if (meets) stack[top++] = {child - 1, c.x, c.y, c.z, h};
+    }
+  }
+  // A record is listed in up to 8 nodes of its depth; the ball may meet several of them.
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  for (uint32_t id : ids) out.add(record(id));
 }
 
 Record Octree::record(uint32_t id) const {

@@ -35,6 +35,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "cache/candidates.h"
 #include "cache/record.h"
 #include "cache/weights.h"
 
@@ -152,6 +153,9 @@ class Octree {
   bool interpolate(Vec3 x, Vec3 n, uint32_t level, Vec3& irradiance) const;
   // The same lookup's weighted sum, added to `sum` (in the octree's fixed listing order).
   void accumulate(Vec3 x, Vec3 n, uint32_t level, IrradianceSum& sum) const;
+  // Adds to `out`'s current tier every published record of `level` whose sphere of validity
+  // reaches the ball (centre, reach), once each, in index order (candidates.h).
+  void gather(Vec3 centre, float reach, uint32_t level, CandidateSet& out) const;
 
   // Calls f(index) for every published record (for merges, saving and checks).
   template <class F>

@@ -35,6 +35,14 @@ class OctreeCache final : public IrradianceCache {
     [[maybe_unused]] const auto guard = access_.guard();  // held for the call: a no-op, or the lock
     tree_.accumulate(x, n, level, sum);
   }
+  void gather(Vec3 centre, float reach, uint32_t level, CandidateSet& out) override {
+    out.reset(centre, reach, level, tree_.accuracy());
+    {
+      [[maybe_unused]] const auto guard = access_.guard();  // held for the read: a no-op, or the lock
+      tree_.gather(centre, reach, level, out);
+    }
+    out.end_tier();
+  }
   void insert(const Record& r) override {
     [[maybe_unused]] const auto guard = access_.guard();  // held for the call: a no-op, or the lock
     tree_.insert(r, access_.counters());

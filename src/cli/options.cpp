@@ -86,6 +86,8 @@ void add_render_options(CLI::App& render, Options& o) {
   auto* overture = render.add_flag("--overture", o.overture, "prime the cache at low resolution first (default)");
   render.add_flag("--no-overture", o.no_overture, "skip the overture pass")->excludes(overture);
   render.add_flag("--no-gradients", o.no_gradients, "interpolate records without their gradients");
+  render.add_flag("--walk-lookups", o.walk_lookups,
+                  "every camera sample walks the octree (default: a pixel's samples share one gathered set of candidate records)");
   render.add_option("--cache", o.cache, "cache variant: tra, lck, lw or wf (default)")->check(CLI::IsMember({"tra", "lck", "lw", "wf"}));
   auto* deterministic = render.add_flag("--deterministic", o.deterministic,
                                         "the same image, records and cache for any --threads and --cache, run after run (default for one frame)");
@@ -119,6 +121,7 @@ void apply_overrides(const Options& o, SceneDesc& desc) {
   if (o.overture) r.overture = true;
   if (o.no_overture) r.overture = false;
   if (o.no_gradients) r.gradients = false;
+  if (o.walk_lookups) r.pixel_candidates = false;
   if (o.seed) r.seed = *o.seed;
   if ((o.min_spacing || o.max_spacing) && !(r.max_spacing_px >= r.min_spacing_px))
     fail("--min-spacing/--max-spacing: the largest record radius (" + short_number(r.max_spacing_px) +

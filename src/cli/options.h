@@ -21,7 +21,7 @@ struct Options {
   int threads = 1;
   std::optional<int> spp, width, height, bounces, rays_per_record, light_samples;
   std::optional<float> accuracy, min_spacing, max_spacing, noise_threshold;
-  bool overture = false, no_overture = false, no_gradients = false, quiet = false;
+  bool overture = false, no_overture = false, no_gradients = false, walk_lookups = false, quiet = false;
   bool deterministic = false, free = false;  // neither: the default (render_command.cpp)
   int tile = kDefaultTile;
   int cache_mb = kDefaultCacheMiB;

@@ -175,13 +175,6 @@ std::vector<ExchangeStats> gather_rank_stats(Cluster& cluster, const RenderStats
   return cluster.gather_stats(mine);
 }
 
-uint64_t records_computed(const RenderStats& stats) {
-  if (stats.ranks.empty()) return stats.totals.records_created;
-  uint64_t sum = 0;
-  for (const ExchangeStats& r : stats.ranks) sum += r.records_computed;
-  return sum;
-}
-
 }  // namespace
 
 int run_render(const Options& o, Cluster& cluster) {

@@ -61,6 +61,8 @@ nlohmann::json stats_to_json(const RenderStats& s) {
   j["cache"] = {{"records_created", s.totals.records_created},
                 {"lookups", s.totals.lookups},
                 {"interpolated", s.totals.interpolated},
+                {"candidate_gathers", s.totals.candidate_gathers},
+                {"candidate_lookups", s.totals.candidate_lookups},
                 {"hemisphere_rays", r[int(RayKind::hemisphere)]},
                 {"record_s", s.totals.record_seconds},
                 {"interpolate_s", s.totals.interpolate_seconds},
@@ -77,16 +79,21 @@ nlohmann::json stats_to_json(const RenderStats& s) {
   if (!s.ranks.empty()) {
     // A render shared among ranks: "cache" above is rank 0's; these are every rank's.
     json ranks = json::array();
-    uint64_t computed = 0;
     for (const ExchangeStats& r : s.ranks) {
-      computed += r.records_computed;
       ranks.push_back({{"rank", r.rank}, {"tiles", r.tiles}, {"records_computed", r.records_computed},
                        {"records_received", r.records_received}, {"bytes_sent", r.bytes_sent}, {"mpi_s", r.mpi_s}});
     }
     j["ranks"] = ranks;
-    j["records_computed_all_ranks"] = computed;
+    j["records_computed_all_ranks"] = records_computed(s);
   }
   return j;
+}
+
+uint64_t records_computed(const RenderStats& stats) {
+  if (stats.ranks.empty()) return stats.totals.records_created;
+  uint64_t sum = 0;
+  for (const ExchangeStats& r : stats.ranks) sum += r.records_computed;
+  return sum;
 }
 
 void write_stats(const std::filesystem::path& path, const nlohmann::json& stats) {

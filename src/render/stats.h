@@ -37,6 +37,9 @@ struct RenderStats {
 // state and the variant are the latest frame's; the warnings are the run's.
 void add_frame(RenderStats& run, const RenderStats& frame);
 
+// Records computed by the whole render: this process's, or every rank's where ranks shared it.
+uint64_t records_computed(const RenderStats& stats);
+
 nlohmann::json stats_to_json(const RenderStats& stats);
 // One entry of --stats "frames" for frame index `frame` (0-based; written 1-based).
 nlohmann::json frame_to_json(int frame, const RenderStats& stats);

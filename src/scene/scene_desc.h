@@ -62,6 +62,9 @@ struct RenderSettings {
   // standard error of its mean luminance is at most T times that mean (film/pixel_estimate.h),
   // samples_per_pixel() being the most it takes.
   float noise_threshold = 0;
+  // A pixel's camera samples share one gathered set of candidate records for their lookups
+  // (tasks/cached_indirect.h); false: every sample walks the octree. The same hits and misses.
+  bool pixel_candidates = true;
   uint32_t seed = 0;              // varies every random stream (independent renders of one scene)
 
   // Camera samples per pixel of the mode in use: the path tracer has its own count.
