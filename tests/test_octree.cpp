@@ -32,6 +32,17 @@ Record random_record(Rng& rng, uint32_t level) {
   return r;
 }
 
+// `count` random records of bounce levels 0 and 1 alternately, inserted into `tree`.
+std::vector<Record> insert_random_records(Octree& tree, Rng& rng, int count) {
+  OctreeCounters counters;
+  std::vector<Record> records;
+  for (int i = 0; i < count; ++i) {
+    records.push_back(random_record(rng, uint32_t(i % 2)));
+    tree.insert(records.back(), counters);
+  }
+  return records;
+}
+
 // The same estimate as Octree::interpolate, over every record.
 bool brute_force(const std::vector<Record>& records, Vec3 x, Vec3 n, uint32_t level, float accuracy, Vec3& e) {
   Vec3 sum(0);
@@ -51,13 +62,8 @@ bool brute_force(const std::vector<Record>& records, Vec3 x, Vec3 n, uint32_t le
 TEST(Octree, LookupsFindWhatABruteForceScanFinds) {
   const float accuracy = 0.3f;
   Octree tree(Vec3(0), Vec3(1), size_t(256) << 20, accuracy);
-  OctreeCounters counters;
   Rng rng(11, 5);
-  std::vector<Record> records;
-  for (int i = 0; i < 4000; ++i) {
-    records.push_back(random_record(rng, uint32_t(i % 2)));
-    tree.insert(records.back(), counters);
-  }
+  const std::vector<Record> records = insert_random_records(tree, rng, 4000);
   int hits = 0;
   for (int q = 0; q < 20000; ++q) {
     // Points near records (so that most queries hit) and anywhere (including outside the box).
@@ -81,13 +87,8 @@ TEST(Octree, LookupsFindWhatABruteForceScanFinds) {
 TEST(Octree, GatheredCandidatesAnswerAsTheOctreeDoes) {
   const float accuracy = 0.3f;
   Octree tree(Vec3(0), Vec3(1), size_t(256) << 20, accuracy);
-  OctreeCounters counters;
   Rng rng(17, 3);
-  std::vector<Record> records;
-  for (int i = 0; i < 4000; ++i) {
-    records.push_back(random_record(rng, uint32_t(i % 2)));
-    tree.insert(records.back(), counters);
-  }
+  const std::vector<Record> records = insert_random_records(tree, rng, 4000);
   CandidateSet set;
   int hits = 0, misses = 0, answered = 0;
   for (int b = 0; b < 2000; ++b) {
