@@ -32,14 +32,19 @@ double clock_overhead_seconds() {
 
 // The lookup: the shared cache alone, or in a deterministic pass the shared cache (read-only)
 // and then the tile's own records, summed as one cache.
-bool lookup(const PassContext& pass, const SurfacePoint& sp, uint32_t level, Vec3& e) {
-  if (!pass.tile_records) return pass.cache->lookup(sp.p, sp.ns, level, e);
-  IrradianceSum sum;
-  pass.cache->accumulate(sp.p, sp.ns, level, sum);
+// A deterministic pass's lookup ends here: the shared cache's sum so far plus the tile's records.
+bool with_tile_records(const PassContext& pass, const SurfacePoint& sp, uint32_t level, IrradianceSum& sum, Vec3& e) {
   pass.tile_records->accumulate(sp.p, sp.ns, level, pass.cache->global().accuracy(), sum);
   if (!sum.found()) return false;
   e = sum.estimate();
   return true;
+}
+
+bool lookup(const PassContext& pass, const SurfacePoint& sp, uint32_t level, Vec3& e) {
+  if (!pass.tile_records) return pass.cache->lookup(sp.p, sp.ns, level, e);
+  IrradianceSum sum;
+  pass.cache->accumulate(sp.p, sp.ns, level, sum);
+  return with_tile_records(pass, sp, level, sum, e);
 }
 
 float candidate_reach(const PassContext& pass, const SurfacePoint& sp, float chain_length) {
@@ -65,10 +70,7 @@ bool lookup_nearby(const PassContext& pass, const SurfacePoint& sp, uint32_t lev
   if (!pass.tile_records) return nearby.interpolate(sp.p, sp.ns, e);
   IrradianceSum sum;
   nearby.accumulate(sp.p, sp.ns, sum);
-  pass.tile_records->accumulate(sp.p, sp.ns, level, pass.cache->global().accuracy(), sum);
-  if (!sum.found()) return false;
-  e = sum.estimate();
-  return true;
+  return with_tile_records(pass, sp, level, sum, e);
 }
 
 }  // namespace

@@ -37,9 +37,6 @@ class CandidateSet {
     const Vec3 d = x - centre_;
     return valid_ && level == level_ && dot(d, d) <= reach_ * reach_;
   }
-  Vec3 centre() const { return centre_; }
-  float reach() const { return reach_; }
-  uint32_t level() const { return level_; }
   size_t size() const { return records_.size(); }
 
   // Filling (the cache's gather): records of the current tier, then end_tier().
