@@ -73,7 +73,7 @@ icr_part(scene DEPENDS core LIBS tinyobjloader::tinyobjloader nlohmann_json::nlo
           src/scene/scene_desc.cpp src/scene/scene.cpp src/scene/bsdf.cpp)
 target_compile_definitions(icr_scene PRIVATE ICRENDER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 icr_part(accel DEPENDS core scene LIBS embree TBB::tbb SOURCES src/accel/accel.cpp src/accel/ray_log.cpp)
-icr_part(light DEPENDS core scene accel SOURCES src/light/lights.cpp)
+icr_part(light DEPENDS core scene accel SOURCES src/light/lights.cpp src/light/emitter_groups.cpp)
 icr_part(cache DEPENDS core LIBS TBB::tbb
   SOURCES src/cache/octree.cpp src/cache/candidates.cpp src/cache/cache.cpp src/cache/tra.cpp src/cache/lck.cpp src/cache/lw.cpp
           src/cache/wf.cpp src/cache/cache_file.cpp)

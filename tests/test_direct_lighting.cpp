@@ -2,14 +2,17 @@
  * test_direct_lighting.cpp: the renderer's direct-lighting estimator on the benchmark Cornell
  * box against Lambert's analytic irradiance from a uniformly emitting polygon:
  *   E(p, n) = L / 2 * sum_i angle(v_i, v_i+1) * (n . unit(v_i x v_i+1)),  v_i = P_i - p,
- * at points that see the whole light unoccluded. Tolerance: 0.5% with 65,536 stratified
- * samples (the estimator's standard error there is below 0.1%).
+ * at points that see the whole light unoccluded: the Cornell quad (sampled by area), and a
+ * tessellated sphere light (sampled in its bounding cone; the expected value sums the formula
+ * over the triangles facing the point). Tolerance: 0.5% with 65,536 stratified samples (the
+ * estimator's standard error there is below 0.1%).
  */
 #include <gtest/gtest.h>
 
 #include "accel/accel.h"
 #include "core/sampling.h"
 #include "light/lights.h"
+#include "light_support.h"
 #include "render_support.h"
 #include "support.h"
 
@@ -19,10 +22,10 @@ namespace {
 const Vec3 kLight[4] = {{343, 548.3f, 332}, {213, 548.3f, 332}, {213, 548.3f, 227}, {343, 548.3f, 227}};
 const Vec3 kRadiance{17, 12, 4};
 
-Vec3 lambert_polygon_irradiance(Vec3 p, Vec3 n, const Vec3* polygon = kLight, Vec3 radiance = kRadiance) {
+Vec3 lambert_polygon_irradiance(Vec3 p, Vec3 n, const Vec3* polygon = kLight, Vec3 radiance = kRadiance, int corners = 4) {
   double sum = 0;
-  for (int i = 0; i < 4; ++i) {
-    const Vec3 a = normalize(polygon[i] - p), b = normalize(polygon[(i + 1) % 4] - p);
+  for (int i = 0; i < corners; ++i) {
+    const Vec3 a = normalize(polygon[i] - p), b = normalize(polygon[(i + 1) % corners] - p);
     const double angle = std::acos(std::clamp(double(dot(a, b)), -1.0, 1.0));
     sum += angle * double(dot(n, normalize(cross(a, b))));
   }
@@ -96,6 +99,47 @@ TEST(DirectLighting, NoSelfShadowingNearALightInALargeScene) {
     const Vec3 expected = lambert_polygon_irradiance(p, {0, 1, 0}, quad, Vec3(3));
     const Vec3 got = estimated_irradiance(lights, p, {0, 1, 0});
     EXPECT_NEAR(got.y, expected.y, 0.005f * expected.y) << "at height " << p.y;
+  }
+}
+
+// A sphere light seen from points that have all of it above their tangent plane, far (a narrow
+// cone) and near (a wide one).
+TEST(DirectLighting, SphereLightMatchesLambertsFormulaOverItsTriangles) {
+  test::TempDir dir;  // the light alone: a large scene's ray offsets would move the points
+  const Vec3 centre(0, 2, 0);
+  const test::BallLight ball = test::ball_light_obj(centre, 0.4f);
+  dir.write("ball.obj", ball.obj);
+  dir.write("ball.mtl", "newmtl lamp\nKd 0 0 0\nKe 5 4 3\n");
+  const auto file = dir.write("ball.json", R"({
+    "camera": {"eye": [0, 0.5, 3], "look_at": [0, 0.5, 0], "fov": 40, "width": 8, "height": 8},
+    "meshes": [{"file": "ball.obj"}]
+  })");
+  const SceneDesc desc = test::load_desc(file);
+  const Scene scene = load_scene(desc);
+  const Accel accel(scene);
+  const Lights lights(scene, accel, desc.sun, desc.sky);
+  ASSERT_EQ(lights.emitter_triangles(), ball.triangles.size());
+  ASSERT_EQ(lights.emitter_groups().groups().size(), 1u);
+  ASSERT_TRUE(lights.emitter_groups().groups()[0].cone_sampled);
+  struct Case {
+    Vec3 p, n;
+  };
+  const Case cases[] = {
+      {{0, -40, 0}, {0, 1, 0}},                                // far below: 3e-4 sr
+      {{0, 0, 0}, {0, 1, 0}},                                  // below, facing it
+      {{1.5f, 1.0f, 0.5f}, normalize(Vec3(-1, 0.6f, -0.2f))},  // to the side, tilted towards it
+      {{0.3f, 2.0f, 0.7f}, normalize(Vec3(-0.3f, 0, -0.7f))},  // close to it: a wide cone
+  };
+  for (const Case& c : cases) {
+    Vec3 expected(0);
+    for (const auto& t : ball.triangles) {
+      if (dot(cross(t[1] - t[0], t[2] - t[0]), c.p - t[0]) <= 0) continue;  // faces away: dark
+      for (const Vec3& v : t) ASSERT_GT(dot(c.n, v - c.p), 0) << "the case must see all the triangles facing it";
+      expected += lambert_polygon_irradiance(c.p, c.n, t.data(), Vec3(5, 4, 3), 3);
+    }
+    const Vec3 got = estimated_irradiance(lights, c.p, c.n);
+    for (int ch = 0; ch < 3; ++ch)
+      EXPECT_NEAR(got[ch], expected[ch], 0.005f * expected[ch]) << "at (" << c.p.x << ", " << c.p.y << ", " << c.p.z << ")";
   }
 }
 

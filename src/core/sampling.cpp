@@ -30,6 +30,13 @@ Vec3 uniform_cone(float u, float v, float cos_max) {
   return {sin_theta * std::cos(phi), sin_theta * std::sin(phi), cos_theta};
 }
 
+Vec3 uniform_cone_from_height(float u, float v, float one_minus_cos_max) {
+  const float h = u * one_minus_cos_max;  // 1 - cos(theta)
+  const float sin_theta = std::sqrt(std::max(0.0f, h * (2 - h)));
+  const float phi = 2.0f * kPi * v;
+  return {sin_theta * std::cos(phi), sin_theta * std::sin(phi), 1 - h};
+}
+
 void stratum_2d(int i, int n, uint32_t scramble, int& sx, int& sy) {
   // A bijective scramble of [0, n*n): an affine permutation with an odd multiplier is not one
   // unless the multiplier is coprime to n*n, so use cyclic shifts instead: rows by one per-pixel

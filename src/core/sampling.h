@@ -18,6 +18,8 @@ void uniform_triangle(float u, float v, float& b0, float& b1);
 
 // Uniform direction in a cone of half-angle with cosine cos_max around +z.
 Vec3 uniform_cone(float u, float v, float cos_max);
+// The same cone given by its height 1 - cos_max, which keeps its digits for narrow cones.
+Vec3 uniform_cone_from_height(float u, float v, float one_minus_cos_max);
 
 // Stratum (sx, sy) of an n x n grid for sample index i of a pixel, scrambled per pixel so that
 // neighbouring pixels do not share stratum order.

@@ -4,31 +4,13 @@
 #include "light/lights.h"
 
 #include <algorithm>
-#include <set>
 
 #include "core/sampling.h"
 
 namespace icr {
 
 Lights::Lights(const Scene& scene, const Accel& accel, const SunDesc& sun, Vec3 sky)
-    : scene_(scene), accel_(accel), sun_(sun), sky_(sky) {
-  double total = 0;
-  for (uint32_t t = 0; t < scene.triangle_count(); ++t) {
-    const Material& m = scene.materials[scene.tri_material[t]];
-    if (!m.emissive()) continue;
-    const Vec3 a = scene.vertex(t, 0), b = scene.vertex(t, 1), c = scene.vertex(t, 2);
-    const float area = 0.5f * length(cross(b - a, c - a));
-    emitters_.push_back({t, area});
-    total += double(area) * double(luminance(m.ke) > 0 ? luminance(m.ke) : max_component(m.ke));
-    cdf_.push_back(float(total));
-  }
-  pmf_.resize(emitters_.size());
-  for (size_t i = emitters_.size(); i-- > 0;) {  // backwards: cdf_[i - 1] is still unnormalised
-    const double prev = i == 0 ? 0.0 : double(cdf_[i - 1]);
-    pmf_[i] = float((double(cdf_[i]) - prev) / total);
-    cdf_[i] = float(double(cdf_[i]) / total);
-  }
-  if (!cdf_.empty()) cdf_.back() = 1.0f;
+    : scene_(scene), accel_(accel), groups_(scene), sun_(sun), sky_(sky) {
   if (sun_.enabled) {
     sun_frame_ = Frame(sun_.direction);
     sun_cos_max_ = std::cos(sun_.angular_radius_deg * kPi / 180.0f);
@@ -37,9 +19,7 @@ Lights::Lights(const Scene& scene, const Accel& accel, const SunDesc& sun, Vec3 
 }
 
 size_t Lights::light_count() const {
-  std::set<uint32_t> emissive_materials;
-  for (const auto& e : emitters_) emissive_materials.insert(scene_.tri_material[e.tri]);
-  return emissive_materials.size() + (sun_.enabled ? 1 : 0) + (max_component(sky_) > 0 ? 1 : 0);
+  return groups_.groups().size() + (sun_.enabled ? 1 : 0) + (max_component(sky_) > 0 ? 1 : 0);
 }
 
 Vec3 Lights::emitted(uint32_t tri, Vec3 toward_viewer) const {
@@ -50,15 +30,50 @@ Vec3 Lights::emitted(uint32_t tri, Vec3 toward_viewer) const {
 
 Vec3 Lights::irradiance(Vec3 p, Vec3 n, Vec3 ng, const LightSample& s, RayCounts& counts, Sky sky) const {
   Vec3 e(0);
-  if (!emitters_.empty()) e += area_irradiance(p, n, ng, s, counts);
+  if (!groups_.empty()) e += area_irradiance(p, n, ng, s, counts);
   if (sun_.enabled) e += sun_irradiance(p, n, ng, s, counts);
   if (sky == Sky::sampled && max_component(sky_) > 0) e += sky_irradiance(p, n, ng, s, counts);
   return e;
 }
 
 Vec3 Lights::area_irradiance(Vec3 p, Vec3 n, Vec3 ng, const LightSample& s, RayCounts& counts) const {
-  const size_t i = size_t(std::lower_bound(cdf_.begin(), cdf_.end(), s.pick) - cdf_.begin());
-  const Emitter& em = emitters_[std::min(i, emitters_.size() - 1)];
+  const GroupChoice choice = groups_.choose(p, n, s.pick);
+  if (!(choice.probability > 0)) return Vec3(0);  // nothing can light p: no ray
+  const EmitterGroup& g = groups_.groups()[choice.group];
+  const Vec3 to_center = g.center - p;
+  // Near its bounding sphere the cone widens to a hemisphere and most of it misses the group.
+  constexpr float kConeMinDistance = 1.05f;
+  if (g.cone_sampled && dot(to_center, to_center) > (kConeMinDistance * g.radius) * (kConeMinDistance * g.radius))
+    return cone_irradiance(choice, p, n, ng, s, counts);
+  return triangle_irradiance(choice, p, n, ng, s, counts);
+}
+
+Vec3 Lights::cone_irradiance(const GroupChoice& choice, Vec3 p, Vec3 n, Vec3 ng, const LightSample& s,
+                             RayCounts& counts) const {
+  const EmitterGroup& g = groups_.groups()[choice.group];
+  // The cone is the one seen from the ray's offset origin: seen from p, rays leaving the
+  // offset origin would meet a slightly larger sphere (the shift is towards the light).
+  const Vec3 origin = accel_.offset_origin(p, ng, g.center - p);
+  const Vec3 to_center = g.center - origin;
+  const float distance2 = dot(to_center, to_center);
+  const float distance = std::sqrt(distance2);
+  const float sin2_max = std::min(1.0f, g.radius * g.radius / distance2);
+  // 1 - cos, written so that it keeps its digits when the cone is narrow (a small, far light).
+  const float one_minus_cos_max = sin2_max / (1 + std::sqrt(1 - sin2_max));
+  const Vec3 wi = Frame(to_center / distance).to_world(uniform_cone_from_height(s.u, s.v, one_minus_cos_max));
+  const float cos_surface = dot(n, wi);
+  if (cos_surface <= 0 || dot(ng, wi) <= 0) return Vec3(0);
+  // One ray: what it meets first must be this group's front side (anything else shadows it).
+  Hit hit;
+  if (!accel_.intersect(origin, wi, distance + g.radius, hit, RayKind::shadow, counts)) return Vec3(0);
+  if (groups_.group_of(hit.tri) != choice.group || dot(hit.geometric_normal, wi) >= 0) return Vec3(0);
+  const float solid_angle = 2 * kPi * one_minus_cos_max;
+  return scene_.material(hit.tri).ke * (cos_surface * solid_angle / choice.probability);
+}
+
+Vec3 Lights::triangle_irradiance(const GroupChoice& choice, Vec3 p, Vec3 n, Vec3 ng, const LightSample& s,
+                                 RayCounts& counts) const {
+  const EmitterGroups::Triangle& em = groups_.triangle_by_power(groups_.groups()[choice.group], choice.pick);
   float b0, b1;
   uniform_triangle(s.u, s.v, b0, b1);
   const Vec3 a = scene_.vertex(em.tri, 0), b = scene_.vertex(em.tri, 1), c = scene_.vertex(em.tri, 2);
@@ -72,9 +87,8 @@ Vec3 Lights::area_irradiance(Vec3 p, Vec3 n, Vec3 ng, const LightSample& s, RayC
   const float cos_light = -dot(scene_.geometric_normal(em.tri), wi);
   if (cos_surface <= 0 || cos_light <= 0 || dot(ng, wi) <= 0) return Vec3(0);
   if (accel_.segment_occluded(p, ng, q, RayKind::shadow, counts)) return Vec3(0);
-  const Vec3 ke = scene_.materials[scene_.tri_material[em.tri]].ke;
-  const float pdf = pmf_[size_t(&em - emitters_.data())] / em.area;  // per unit area
-  return ke * (cos_surface * cos_light / (dist2 * pdf));
+  const float pdf = choice.probability * em.pmf / em.area;  // per unit area
+  return scene_.material(em.tri).ke * (cos_surface * cos_light / (dist2 * pdf));
 }
 
 Vec3 Lights::sun_irradiance(Vec3 p, Vec3 n, Vec3 ng, const LightSample& s, RayCounts& counts) const {

@@ -1,7 +1,11 @@
 /*
  * lights.h: direct lighting from the scene's emitters.
- * - Area lights: every triangle with emission Ke (from the MTL or a quad light), one-sided,
- *   sampled by area with a power-proportional choice of triangle and a shadow ray.
+ * - Area lights: every triangle with emission Ke (from the MTL or a quad light), one-sided, in
+ *   connected groups (emitter_groups.h) chosen by what they can give the point. A group that
+ *   fills its bounding sphere (a tessellated sphere light) is sampled uniformly in the cone of
+ *   directions that sphere subtends, with one ray that must hit the group's front side first;
+ *   other groups, and points inside the bounding sphere, by area with a power-proportional
+ *   choice of triangle and a shadow ray.
  * - Sun: a distant disc of given angular radius and radiance, sampled uniformly in its cone.
  * - Sky: constant radiance over the whole sphere of directions, cosine-sampled.
  * All estimators return irradiance E (RGB) at a point; outgoing diffuse radiance is kd/pi * E.
@@ -11,6 +15,7 @@
 
 #include "accel/accel.h"
 #include "core/math.h"
+#include "light/emitter_groups.h"
 #include "scene/scene.h"
 
 namespace icr {
@@ -36,9 +41,10 @@ class Lights {
   // same side (for ray offsets).
   Vec3 irradiance(Vec3 p, Vec3 n, Vec3 ng, const LightSample& s, RayCounts& counts, Sky sky = Sky::sampled) const;
 
-  bool empty() const { return emitters_.empty() && !sun_.enabled && sky_.x <= 0 && sky_.y <= 0 && sky_.z <= 0; }
-  size_t emitter_triangles() const { return emitters_.size(); }
-  size_t light_count() const;  // quad lights + emissive mesh groups + sun + sky, for --stats
+  bool empty() const { return groups_.empty() && !sun_.enabled && sky_.x <= 0 && sky_.y <= 0 && sky_.z <= 0; }
+  size_t emitter_triangles() const { return groups_.triangles().size(); }
+  size_t light_count() const;  // emitter groups + sun + sky, for --stats
+  const EmitterGroups& emitter_groups() const { return groups_; }
   Vec3 sky() const { return sky_; }
   // Radiance that a ray escaping in unit direction `dir` sees: the sky, plus the sun's disc
   // where `dir` falls in it (for rays after a specular event, which no light sample covers).
@@ -51,18 +57,16 @@ class Lights {
 
  private:
   Vec3 area_irradiance(Vec3 p, Vec3 n, Vec3 ng, const LightSample& s, RayCounts& counts) const;
+  Vec3 cone_irradiance(const GroupChoice& choice, Vec3 p, Vec3 n, Vec3 ng, const LightSample& s,
+                       RayCounts& counts) const;
+  Vec3 triangle_irradiance(const GroupChoice& choice, Vec3 p, Vec3 n, Vec3 ng, const LightSample& s,
+                           RayCounts& counts) const;
   Vec3 sun_irradiance(Vec3 p, Vec3 n, Vec3 ng, const LightSample& s, RayCounts& counts) const;
   Vec3 sky_irradiance(Vec3 p, Vec3 n, Vec3 ng, const LightSample& s, RayCounts& counts) const;
 
-  struct Emitter {
-    uint32_t tri;
-    float area;
-  };
   const Scene& scene_;
   const Accel& accel_;
-  std::vector<Emitter> emitters_;
-  std::vector<float> cdf_;    // cumulative power share, last entry 1
-  std::vector<float> pmf_;    // power share of each emitter
+  EmitterGroups groups_;
   SunDesc sun_;
   Frame sun_frame_{Vec3(0, 1, 0)};
   float sun_cos_max_ = 1, sun_solid_angle_ = 0;

@@ -1,0 +1,183 @@
+/*
+ * emitter_groups.cpp: see emitter_groups.h.
+ */
+#include "light/emitter_groups.h"
+
+#include <algorithm>
+#include <cstring>
+#include <numeric>
+#include <unordered_map>
+
+namespace icr {
+namespace {
+
+// Union-find over emissive triangles, with path halving.
+struct DisjointSets {
+  std::vector<uint32_t> parent;
+  explicit DisjointSets(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
+  uint32_t find(uint32_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  }
+  void unite(uint32_t a, uint32_t b) { parent[find(a)] = find(b); }
+};
+
+// A vertex position and material as a key: loaders may duplicate shared vertices, so
+// triangles are joined by equal positions, not by equal indices.
+struct CornerKey {
+  uint32_t bits[3];
+  uint32_t material;
+  bool operator==(const CornerKey& o) const { return std::memcmp(this, &o, sizeof o) == 0; }
+};
+struct CornerKeyHash {
+  size_t operator()(const CornerKey& k) const {
+    size_t h = k.material;
+    for (uint32_t b : k.bits) h = h * 0x9e3779b97f4a7c15ull + b;
+    return h;
+  }
+};
+
+float emitted_luminance(const Material& m) { return luminance(m.ke) > 0 ? luminance(m.ke) : max_component(m.ke); }
+
+// Bounding sphere, flatness and cone suitability of the triangles in g's range.
+void describe_group(const Scene& scene, const std::vector<EmitterGroups::Triangle>& tris, EmitterGroup& g) {
+  Bounds box;
+  double area = 0;
+  for (uint32_t i = g.first; i < g.first + g.count; ++i) {
+    for (int c = 0; c < 3; ++c) box.extend(scene.vertex(tris[i].tri, c));
+    area += tris[i].area;
+  }
+  g.center = (box.lo + box.hi) * 0.5f;
+  g.half_extent = box.extent() * 0.5f;
+  float radius = 0;
+  for (uint32_t i = g.first; i < g.first + g.count; ++i)
+    for (int c = 0; c < 3; ++c) radius = std::max(radius, length(scene.vertex(tris[i].tri, c) - g.center));
+  // Slack for float rounding in the cone's construction: the cone must hold every triangle.
+  g.radius = radius * (1 + 1e-3f) + 1e-6f * max_abs_component(g.center);
+
+  const Vec3 n0 = scene.geometric_normal(tris[g.first].tri);
+  const float offset0 = dot(n0, scene.vertex(tris[g.first].tri, 0));
+  g.flat = true;
+  for (uint32_t i = g.first; i < g.first + g.count && g.flat; ++i) {
+    if (dot(scene.geometric_normal(tris[i].tri), n0) < 0.9999f) g.flat = false;
+    for (int c = 0; c < 3; ++c)
+      if (std::fabs(dot(n0, scene.vertex(tris[i].tri, c)) - offset0) > 1e-3f * g.radius) g.flat = false;
+  }
+  g.plane_normal = n0;
+  g.plane_offset = offset0;
+  // A sphere fills about all of its bounding sphere's area, a cube 64%, a thin tube or a
+  // flat quad far less: only the first kind gain from sampling directions in the cone.
+  g.cone_sampled = !g.flat && area >= 0.4 * 4 * kPi * double(g.radius) * double(g.radius);
+}
+
+}  // namespace
+
+EmitterGroups::EmitterGroups(const Scene& scene) : group_of_(scene.triangle_count(), kNone) {
+  std::vector<Triangle> emissive;
+  for (uint32_t t = 0; t < scene.triangle_count(); ++t) {
+    if (!scene.material(t).emissive()) continue;
+    const Vec3 a = scene.vertex(t, 0), b = scene.vertex(t, 1), c = scene.vertex(t, 2);
+    const float area = 0.5f * length(cross(b - a, c - a));
+    if (area > 0) emissive.push_back({t, area, 0, 0});
+  }
+  DisjointSets sets(emissive.size());
+  std::unordered_map<CornerKey, uint32_t, CornerKeyHash> first_with_corner;
+  for (uint32_t i = 0; i < emissive.size(); ++i) {
+    for (int c = 0; c < 3; ++c) {
+      CornerKey key{};
+      const Vec3 corner = scene.positions[scene.indices[3 * size_t(emissive[i].tri) + size_t(c)]] + Vec3(0.0f);  // -0 as +0
+      std::memcpy(key.bits, &corner, sizeof key.bits);
+      key.material = scene.tri_material[emissive[i].tri];
+      const auto [it, inserted] = first_with_corner.emplace(key, i);
+      if (!inserted) sets.unite(i, it->second);
+    }
+  }
+  // Groups in order of their first triangle, each group's triangles contiguous.
+  std::vector<uint32_t> order(emissive.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::vector<uint32_t> root_first(emissive.size(), kNone);
+  for (uint32_t i = 0; i < emissive.size(); ++i) {
+    uint32_t& first = root_first[sets.find(i)];
+    if (first == kNone) first = i;
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [&](uint32_t a, uint32_t b) { return root_first[sets.find(a)] < root_first[sets.find(b)]; });
+  for (uint32_t i = 0; i < order.size(); ++i) {
+    const Triangle& t = emissive[order[i]];
+    if (i == 0 || sets.find(order[i]) != sets.find(order[i - 1])) {
+      groups_.emplace_back();
+      groups_.back().first = i;
+    }
+    EmitterGroup& g = groups_.back();
+    ++g.count;
+    g.power += double(t.area) * double(emitted_luminance(scene.material(t.tri)));
+    triangles_.push_back(t);
+    group_of_[t.tri] = uint32_t(groups_.size() - 1);
+  }
+  double total_power = 0;
+  for (EmitterGroup& g : groups_) {
+    describe_group(scene, triangles_, g);
+    double cumulative = 0;
+    for (uint32_t i = g.first; i < g.first + g.count; ++i) {
+      const double share = double(triangles_[i].area) * double(emitted_luminance(scene.material(triangles_[i].tri))) / g.power;
+      cumulative += share;
+      triangles_[i].pmf = float(share);
+      triangles_[i].cdf = float(cumulative);
+    }
+    triangles_[g.first + g.count - 1].cdf = 1.0f;
+    total_power += g.power;
+    power_cdf_.push_back(float(total_power));
+  }
+  for (float& c : power_cdf_) c = float(double(c) / total_power);
+  if (!power_cdf_.empty()) power_cdf_.back() = 1.0f;
+}
+
+float EmitterGroups::weight(const EmitterGroup& g, Vec3 p, Vec3 n) const {
+  const Vec3 to_center = g.center - p;
+  const Vec3 reach = g.half_extent;  // the box's farthest corner along n, above its centre:
+  const float highest = dot(to_center, n) + reach.x * std::fabs(n.x) + reach.y * std::fabs(n.y) + reach.z * std::fabs(n.z);
+  if (highest <= 0) return 0;  // all of it on or below the tangent plane
+  if (g.flat && dot(g.plane_normal, p) <= g.plane_offset) return 0;  // behind a one-sided plane
+  const float distance2 = std::max(dot(to_center, to_center), g.radius * g.radius);
+  return float(g.power / double(distance2));
+}
+
+GroupChoice EmitterGroups::choose(Vec3 p, Vec3 n, float pick) const {
+  constexpr float kBelowOne = 0x1.fffffep-1f;
+  if (groups_.size() > kWeighedGroups) {
+    const uint32_t g = uint32_t(std::lower_bound(power_cdf_.begin(), power_cdf_.end(), pick) - power_cdf_.begin());
+    const uint32_t chosen = std::min(g, uint32_t(groups_.size() - 1));
+    const float lo = chosen == 0 ? 0.0f : power_cdf_[chosen - 1];
+    const float share = power_cdf_[chosen] - lo;
+    return {chosen, share, std::min((pick - lo) / share, kBelowOne)};
+  }
+  float weights[kWeighedGroups];
+  float total = 0;
+  for (size_t i = 0; i < groups_.size(); ++i) total += weights[i] = weight(groups_[i], p, n);
+  if (!(total > 0)) return {};
+  const float target = pick * total;
+  float below = 0;
+  uint32_t chosen = kNone;
+  for (uint32_t i = 0; i < groups_.size(); ++i) {
+    if (weights[i] <= 0) continue;
+    chosen = i;  // the last positive one takes what rounding leaves above the sum
+    if (target < below + weights[i]) break;
+    below += weights[i];
+  }
+  return {chosen, weights[chosen] / total, std::clamp((target - below) / weights[chosen], 0.0f, kBelowOne)};
+}
+
+float EmitterGroups::probability(uint32_t g, Vec3 p, Vec3 n) const {
+  if (groups_.size() > kWeighedGroups) return power_cdf_[g] - (g == 0 ? 0.0f : power_cdf_[g - 1]);
+  float total = 0;
+  for (const EmitterGroup& group : groups_) total += weight(group, p, n);
+  return total > 0 ? weight(groups_[g], p, n) / total : 0.0f;
+}
+
+const EmitterGroups::Triangle& EmitterGroups::triangle_by_power(const EmitterGroup& g, float pick) const {
+  const auto begin = triangles_.begin() + g.first, end = begin + g.count;
+  const auto it = std::lower_bound(begin, end, pick, [](const Triangle& t, float x) { return t.cdf < x; });
+  return it == end ? *(end - 1) : *it;
+}
+
+}  // namespace icr
