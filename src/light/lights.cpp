@@ -63,9 +63,13 @@ Vec3 Lights::cone_irradiance(const GroupChoice& choice, Vec3 p, Vec3 n, Vec3 ng,
   const Vec3 wi = Frame(to_center / distance).to_world(uniform_cone_from_height(s.u, s.v, one_minus_cos_max));
   const float cos_surface = dot(n, wi);
   if (cos_surface <= 0 || dot(ng, wi) <= 0) return Vec3(0);
-  // One ray: what it meets first must be this group's front side (anything else shadows it).
+  // Up to the bounding sphere, an occlusion ray (any hit ends it, cheaper than the closest);
+  // then through the sphere, the closest hit, which must be this group's front side.
+  const float sphere_entry = std::max(0.0f, (distance - g.radius) * (1 - 1e-4f));
+  if (sphere_entry > 0 && accel_.occluded(origin, wi, sphere_entry, RayKind::shadow, counts)) return Vec3(0);
   Hit hit;
-  if (!accel_.intersect(origin, wi, distance + g.radius, hit, RayKind::shadow, counts)) return Vec3(0);
+  if (!accel_.intersect(origin + wi * sphere_entry, wi, distance + g.radius - sphere_entry, hit, RayKind::shadow, counts))
+    return Vec3(0);
   if (groups_.group_of(hit.tri) != choice.group || dot(hit.geometric_normal, wi) >= 0) return Vec3(0);
   const float solid_angle = 2 * kPi * one_minus_cos_max;
   return scene_.material(hit.tri).ke * (cos_surface * solid_angle / choice.probability);
