@@ -120,12 +120,18 @@ RenderOptions render_options(const Config& c) {
   return options;
 }
 
+constexpr int kPaperSpp = 9;
+
 // The scene file with the command line's size and samples; refuses a scene without the cache.
 SceneDesc load_desc(const Options& o) {
   SceneDesc desc = load_scene_desc(o.scene, AssetPaths(o.assets));
   if (o.width) desc.camera.width = *o.width;
   if (o.height) desc.camera.height = *o.height;
+  // The paper's protocol: every pixel takes the same camera samples (no adaptive sampling): 9
+  // where neither --spp nor the scene file says, as the committed Table 1 and orbits were measured.
+  desc.render.noise_threshold = 0;
   if (o.spp) desc.render.spp = *o.spp;
+  else if (desc.render.spp == RenderSettings{}.spp) desc.render.spp = kPaperSpp;
   if (o.walk_lookups) desc.render.pixel_candidates = false;
   validate_camera(desc.camera, "camera");
   if (desc.render.gi != GiMode::ic) fail(o.scene + ": render.gi must be ic: the benchmark compares caches");

@@ -161,6 +161,9 @@ TEST(IrradianceCacheCounts, SecondRenderOverAFullCacheCreatesNoRecord) {
   SceneDesc desc = test::load_desc(kCornell);
   desc.camera.width = 300;
   desc.camera.height = 200;
+  // The same camera samples both times: adaptive sampling would let the second render's pixels,
+  // interpolating a fuller cache, take samples the first never took.
+  desc.render.noise_threshold = 0;
   const Scene scene = load_scene(desc);
   RenderOptions options;
   options.cache = CacheVariant::tra;

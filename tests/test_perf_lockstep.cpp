@@ -24,6 +24,10 @@ namespace {
 
 const std::string kScene = (source_dir() / "perf" / "scenes" / "cornell-orbit.json").string();
 const std::string kArgs = " --width 48 --height 32 --frames 3 --threads 1";
+// What icrender-lockstep renders: the same samples in every pixel, 9 where the scene says nothing
+// (the orbit scenes say 1).
+const std::string kFixedSampling = " --noise-threshold 0";
+const std::string kPaperSampling = " --spp 9" + kFixedSampling;
 
 CliResult run_lockstep(const std::string& args) { return run_program(ICRENDER_LOCKSTEP_BIN, args); }
 
@@ -36,7 +40,7 @@ TEST(Lockstep, EveryVariantRendersTheCliFramesAtOneThread) {
   TempDir dir;
   const auto stats = dir.path() / "cli.json";
   const CliResult cli = run_cli("render " + kScene + " -o " + (dir.path() / "f.exr").string() + kArgs +
-                                " --cache wf --quiet --stats " + stats.string());
+                                kFixedSampling + " --cache wf --quiet --stats " + stats.string());
   ASSERT_EQ(cli.exit_code, 0) << cli.output;
   const auto out = dir.path() / "lockstep.json";
   const CliResult lock = run_lockstep(kScene + kArgs + " --variants lck,lw,wf,wf --json " + out.string());
@@ -69,7 +73,7 @@ TEST(Lockstep, EveryStillRendersTheCliStillAtOneThread) {
   TempDir dir;
   const auto stats = dir.path() / "cli.json";
   const CliResult cli = run_cli("render " + scene + " -o " + (dir.path() / "s.exr").string() + size +
-                                " --threads 1 --cache wf --free --quiet --stats " + stats.string());  // lockstep renders free
+                                kPaperSampling + " --threads 1 --cache wf --free --quiet --stats " + stats.string());  // lockstep renders free
   ASSERT_EQ(cli.exit_code, 0) << cli.output;
   const auto out = dir.path() / "stills.json";
   const CliResult lock =

@@ -65,7 +65,8 @@ void add_render_options(CLI::App& render, Options& o) {
   render.add_option("scene", o.scene, "scene file (JSON)")->required();
   render.add_option("-o,--output", o.output, "output image (.exr, .png or .hdr)")->required();
   render.add_option("--threads", o.threads, "TBB threads (may exceed the cores)")->check(int_in(1, 4096));
-  render.add_option("--spp", o.spp, "camera samples per pixel")->check(int_in(1, 65536));
+  render.add_option("--spp", o.spp, "camera samples per pixel, the most a pixel takes with adaptive sampling (default " +
+                                        std::to_string(defaults.spp) + ")")->check(int_in(1, 65536));
   render.add_option("--width", o.width, "image width in pixels")->check(int_in(1, 16384));
   render.add_option("--height", o.height, "image height in pixels")->check(int_in(1, 16384));
   render.add_option("--assets", o.assets, "folder searched for meshes (repeatable)");
@@ -76,7 +77,8 @@ void add_render_options(CLI::App& render, Options& o) {
   render.add_option("--rays-per-record", o.rays_per_record, "hemisphere rays per record (default " + std::to_string(defaults.rays_per_record) + ")")->check(int_in(16, 65536));
   render.add_option("--noise-threshold", o.noise_threshold,
                     "adaptive sampling: a pixel stops once its relative standard error is at most T "
-                    "(--spp is then the most it takes; 0, the default: every pixel takes --spp)")
+                    "(--spp is then the most it takes; default " + short_number(defaults.noise_threshold) +
+                    "; 0: every pixel takes --spp)")
       ->check(finite_in(0, 1));
   render.add_option("--light-samples", o.light_samples, "area-light samples per camera sample")->check(int_in(1, 4096));
   render.add_option("--accuracy", o.accuracy, "Ward's accuracy a (default " + short_number(defaults.accuracy) + ")")

@@ -47,7 +47,7 @@ enum class GiMode { none, ic, path };
 
 // Render settings: defaults here, overridden by the scene file's "render" block, then the CLI.
 struct RenderSettings {
-  int spp = 9;                    // camera samples per pixel (a square number is best)
+  int spp = 64;                   // camera samples per pixel (at most, with adaptive sampling)
   int light_samples = 1;          // area-light samples per camera sample
   GiMode gi = GiMode::ic;
   int bounces = 1;
@@ -60,8 +60,9 @@ struct RenderSettings {
   int path_spp = 64;              // samples per pixel for --gi path
   // Adaptive sampling: 0 gives every pixel samples_per_pixel(); T > 0 stops a pixel once the
   // standard error of its mean luminance is at most T times that mean (film/pixel_estimate.h),
-  // samples_per_pixel() being the most it takes.
-  float noise_threshold = 0;
+  // samples_per_pixel() being the most it takes. On by default: flat pixels stop at 8 samples,
+  // edges and bright features take up to 64 (perf/results/quality.md).
+  float noise_threshold = 0.2f;
   // A pixel's camera samples share one gathered set of candidate records for their lookups
   // (tasks/cached_indirect.h); false: every sample walks the octree. The same hits and misses.
   bool pixel_candidates = true;
