@@ -2,14 +2,18 @@
  * light_support.h: emitter geometry for the light tests, written as OBJ into a test folder.
  * ball_light_obj(): a UV sphere of outward-facing triangles (as Sponza's light is), each
  * triangle with vertices of its own (no shared indices: grouping must go by position).
+ * write_lamp_scene(): NAME.obj (given), NAME.mtl (material "lamp" emitting Ke) and NAME.json, a
+ * scene of that one mesh; returns the scene file.
  */
 #pragma once
 #include <array>
+#include <filesystem>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "core/math.h"
+#include "support.h"
 
 namespace icr::test {
 
@@ -17,6 +21,16 @@ struct BallLight {
   std::string obj;                             // the OBJ text, material "lamp" from ball.mtl
   std::vector<std::array<Vec3, 3>> triangles;  // as written, outward-facing
 };
+
+inline std::filesystem::path write_lamp_scene(const TempDir& dir, const std::string& name, const std::string& obj,
+                                              const std::string& ke) {
+  dir.write(name + ".obj", obj);
+  dir.write(name + ".mtl", "newmtl lamp\nKd 0 0 0\nKe " + ke + "\n");
+  return dir.write(name + ".json", R"({
+    "camera": {"eye": [0, 0.5, 3], "look_at": [0, 0.5, 0], "fov": 40, "width": 8, "height": 8},
+    "meshes": [{"file": ")" + name + R"(.obj"}]
+  })");
+}
 
 inline BallLight ball_light_obj(Vec3 centre, float radius, int rings = 8, int segments = 16) {
   auto at = [&](int i, int j) {

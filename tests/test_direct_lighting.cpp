@@ -108,12 +108,7 @@ TEST(DirectLighting, SphereLightMatchesLambertsFormulaOverItsTriangles) {
   test::TempDir dir;  // the light alone: a large scene's ray offsets would move the points
   const Vec3 centre(0, 2, 0);
   const test::BallLight ball = test::ball_light_obj(centre, 0.4f);
-  dir.write("ball.obj", ball.obj);
-  dir.write("ball.mtl", "newmtl lamp\nKd 0 0 0\nKe 5 4 3\n");
-  const auto file = dir.write("ball.json", R"({
-    "camera": {"eye": [0, 0.5, 3], "look_at": [0, 0.5, 0], "fov": 40, "width": 8, "height": 8},
-    "meshes": [{"file": "ball.obj"}]
-  })");
+  const auto file = test::write_lamp_scene(dir, "ball", ball.obj, "5 4 3");
   const SceneDesc desc = test::load_desc(file);
   const Scene scene = load_scene(desc);
   const Accel accel(scene);

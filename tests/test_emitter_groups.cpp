@@ -146,12 +146,7 @@ TEST(EmitterGroups, ManySeparateEmittersAreChosenByPowerAlone) {
            std::to_string(size) + "\n";
     obj += "f " + std::to_string(3 * i + 1) + " " + std::to_string(3 * i + 3) + " " + std::to_string(3 * i + 2) + "\n";
   }
-  dir.write("lamps.obj", obj);
-  dir.write("lamps.mtl", "newmtl lamp\nKd 0 0 0\nKe 1 1 1\n");
-  const auto file = dir.write("lamps.json", R"({
-    "camera": {"eye": [0, 0.5, 3], "look_at": [0, 0.5, 0], "fov": 40, "width": 8, "height": 8},
-    "meshes": [{"file": "lamps.obj"}]
-  })");
+  const auto file = test::write_lamp_scene(dir, "lamps", obj, "1 1 1");
   const SceneDesc desc = test::load_desc(file);
   const Scene scene = load_scene(desc);
   const EmitterGroups groups(scene);
