@@ -39,6 +39,10 @@ struct CornerKeyHash {
 
 float emitted_luminance(const Material& m) { return luminance(m.ke) > 0 ? luminance(m.ke) : max_component(m.ke); }
 
+double triangle_power(const Scene& scene, const EmitterGroups::Triangle& t) {
+  return double(t.area) * double(emitted_luminance(scene.material(t.tri)));
+}
+
 // Bounding sphere, flatness and cone suitability of the triangles in g's range.
 void describe_group(const Scene& scene, const std::vector<EmitterGroups::Triangle>& tris, EmitterGroup& g) {
   Bounds box;
@@ -110,7 +114,7 @@ EmitterGroups::EmitterGroups(const Scene& scene) : group_of_(scene.triangle_coun
     }
     EmitterGroup& g = groups_.back();
     ++g.count;
-    g.power += double(t.area) * double(emitted_luminance(scene.material(t.tri)));
+    g.power += triangle_power(scene, t);
     triangles_.push_back(t);
     group_of_[t.tri] = uint32_t(groups_.size() - 1);
   }
@@ -119,7 +123,7 @@ EmitterGroups::EmitterGroups(const Scene& scene) : group_of_(scene.triangle_coun
     describe_group(scene, triangles_, g);
     double cumulative = 0;
     for (uint32_t i = g.first; i < g.first + g.count; ++i) {
-      const double share = double(triangles_[i].area) * double(emitted_luminance(scene.material(triangles_[i].tri))) / g.power;
+      const double share = triangle_power(scene, triangles_[i]) / g.power;
       cumulative += share;
       triangles_[i].pmf = float(share);
       triangles_[i].cdf = float(cumulative);
@@ -130,6 +134,10 @@ EmitterGroups::EmitterGroups(const Scene& scene) : group_of_(scene.triangle_coun
   }
   for (float& c : power_cdf_) c = float(double(c) / total_power);
   if (!power_cdf_.empty()) power_cdf_.back() = 1.0f;
+}
+
+float EmitterGroups::power_share(uint32_t g) const {
+  return power_cdf_[g] - (g == 0 ? 0.0f : power_cdf_[g - 1]);
 }
 
 float EmitterGroups::weight(const EmitterGroup& g, Vec3 p, Vec3 n) const {
@@ -148,8 +156,7 @@ GroupChoice EmitterGroups::choose(Vec3 p, Vec3 n, float pick) const {
     const uint32_t g = uint32_t(std::lower_bound(power_cdf_.begin(), power_cdf_.end(), pick) - power_cdf_.begin());
     const uint32_t chosen = std::min(g, uint32_t(groups_.size() - 1));
     const float lo = chosen == 0 ? 0.0f : power_cdf_[chosen - 1];
-    const float share = power_cdf_[chosen] - lo;
-    return {chosen, share, std::min((pick - lo) / share, kBelowOne)};
+    return {chosen, power_share(chosen), std::min((pick - lo) / power_share(chosen), kBelowOne)};
   }
   float weights[kWeighedGroups];
   float total = 0;
@@ -168,7 +175,7 @@ GroupChoice EmitterGroups::choose(Vec3 p, Vec3 n, float pick) const {
 }
 
 float EmitterGroups::probability(uint32_t g, Vec3 p, Vec3 n) const {
-  if (groups_.size() > kWeighedGroups) return power_cdf_[g] - (g == 0 ? 0.0f : power_cdf_[g - 1]);
+  if (groups_.size() > kWeighedGroups) return power_share(g);
   float total = 0;
   for (const EmitterGroup& group : groups_) total += weight(group, p, n);
   return total > 0 ? weight(groups_[g], p, n) / total : 0.0f;

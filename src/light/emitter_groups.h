@@ -70,6 +70,7 @@ class EmitterGroups {
 
  private:
   float weight(const EmitterGroup& g, Vec3 p, Vec3 n) const;
+  float power_share(uint32_t g) const;  // the static choice's probability of group g
 
   std::vector<EmitterGroup> groups_;
   std::vector<Triangle> triangles_;     // grouped: each group's range is contiguous

@@ -3,9 +3,10 @@
  * - Area lights: every triangle with emission Ke (from the MTL or a quad light), one-sided, in
  *   connected groups (emitter_groups.h) chosen by what they can give the point. A group that
  *   fills its bounding sphere (a tessellated sphere light) is sampled uniformly in the cone of
- *   directions that sphere subtends, with one ray that must hit the group's front side first;
- *   other groups, and points inside the bounding sphere, by area with a power-proportional
- *   choice of triangle and a shadow ray.
+ *   directions that sphere subtends: an occlusion ray up to the sphere, then a closest-hit ray
+ *   through it that must meet the group's front side. Other groups, and points within 1.05
+ *   radii of a sphere, are sampled by area with a power-proportional choice of triangle and a
+ *   shadow ray.
  * - Sun: a distant disc of given angular radius and radiance, sampled uniformly in its cone.
  * - Sky: constant radiance over the whole sphere of directions, cosine-sampled.
  * All estimators return irradiance E (RGB) at a point; outgoing diffuse radiance is kd/pi * E.
