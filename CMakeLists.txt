@@ -75,7 +75,7 @@ target_compile_definitions(icr_scene PRIVATE ICRENDER_SOURCE_DIR="${CMAKE_CURREN
 icr_part(accel DEPENDS core scene LIBS embree TBB::tbb SOURCES src/accel/accel.cpp src/accel/ray_log.cpp)
 icr_part(light DEPENDS core scene accel SOURCES src/light/lights.cpp src/light/emitter_groups.cpp)
 icr_part(cache DEPENDS core LIBS TBB::tbb
-  SOURCES src/cache/octree.cpp src/cache/candidates.cpp src/cache/cache.cpp src/cache/tra.cpp src/cache/lck.cpp src/cache/lw.cpp
+  SOURCES src/cache/octree.cpp src/cache/candidates.cpp src/cache/record_weights.cpp src/cache/cache.cpp src/cache/tra.cpp src/cache/lck.cpp src/cache/lw.cpp
           src/cache/wf.cpp src/cache/cache_file.cpp)
 icr_part(gi DEPENDS core scene accel light cache SOURCES src/gi/record_compute.cpp src/gi/hessian.cpp src/gi/path_tracer.cpp)
 icr_part(film DEPENDS core SOURCES src/film/film.cpp src/film/image_io.cpp)

@@ -57,15 +57,14 @@ float candidate_reach(const PassContext& pass, const SurfacePoint& sp, float cha
   return kCandidateReachPixels * pixel / std::max(facing, 0.5f);
 }
 
-// The same lookup answered from the pixel's candidate set, gathering it first where it is
-// empty or stale; a point it does not cover walks the octree.
+// The same lookup answered from the candidate set, gathered afresh around the point where the
+// set is stale or does not cover it.
 bool lookup_nearby(const PassContext& pass, const SurfacePoint& sp, uint32_t level, float chain_length,
                    CandidateSet& nearby, ThreadStats& stats, Vec3& e) {
-  if (!nearby.valid()) {
+  if (!nearby.covers(sp.p, level)) {
     pass.cache->gather(sp.p, candidate_reach(pass, sp, chain_length), level, nearby);
     ++stats.candidate_gathers;
   }
-  if (!nearby.covers(sp.p, level)) return lookup(pass, sp, level, e);
   ++stats.candidate_lookups;
   if (!pass.tile_records) return nearby.interpolate(sp.p, sp.ns, e);
   IrradianceSum sum;

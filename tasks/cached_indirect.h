@@ -10,20 +10,20 @@
 
 namespace icr {
 
-// How far from the point of its gather a pixel's candidate set serves lookups, in pixel
-// footprints at that point (more where the surface is seen at a grazing angle): a pixel's
-// camera samples on one surface lie within about 1.4 of each other. Lookups beyond it walk
-// the octree as usual, so it changes no result, only the cost: a larger ball answers more
-// samples, but every lookup then weighs more candidates. Measured on the benchmark Cornell
-// box: 1.5 answers 96% of the camera samples' lookups and gave the cheapest lookups (1.0 and
-// 2.0 cost more).
-constexpr float kCandidateReachPixels = 1.5f;
+// How far from the point of its gather a candidate set serves lookups, in pixel footprints at
+// that point (more where the surface is seen at a grazing angle). It changes no result, only
+// the cost: a larger ball serves more samples (of this pixel and the next ones along the row)
+// between gathers, but every lookup then weighs more candidates. Measured on the benchmark
+// Cornell box with the set kept from pixel to pixel: 2 and 3 gave the cheapest lookups (1.5:
+// 2.5x the gathers; 4: more candidates than the gathers saved).
+constexpr float kCandidateReachPixels = 3.0f;
 
 // `level` is the bounce level (0 at camera hits); `stats` is the calling thread's;
 // `chain_length`: see cache_insert (camera hits seen through mirrors or glass).
-// `nearby`: the candidate set of the pixel being shaded (null: walk the octree). A lookup it
-// covers is answered from it; the first lookup of a pixel, and the first after a record was
-// made, gathers it afresh (so a record made by one sample is seen by the next, as in a walk).
+// `nearby`: the calling tile's candidate set (null: walk the octree). A lookup it covers is
+// answered from it; one it does not cover, and the first after this thread made a record,
+// gathers it afresh around the lookup's point (so a record made by one sample is seen by the
+// next, as in a walk).
 Vec3 cached_indirect(const PassContext& pass, const SurfacePoint& sp, uint32_t level, ThreadStats& stats,
                      float chain_length = 0, CandidateSet* nearby = nullptr);
 

@@ -34,7 +34,7 @@ void sample_2d(int i, int n, uint32_t scramble, Rng& rng, bool progressive, floa
   }
 }
 
-// `nearby`: the pixel's candidate set (cached_indirect.h), shared by its samples.
+// `nearby`: the tile's candidate set (cached_indirect.h), shared by the samples it covers.
 Vec3 shade_camera_sample(const PassContext& pass, int px, int py, int sample, CandidateSet& nearby,
                          ThreadStats& stats) {
   const ShadingContext& ctx = pass.shading;
@@ -95,11 +95,10 @@ void record_samples_taken(const PassContext& pass, int x, int y, int count, Thre
 // Every pixel of the tile gets samples_per_pixel() camera samples.
 void trace_fixed(const PassContext& pass, const Tile& tile, ThreadStats& stats) {
   const int spp = pass.shading.settings.samples_per_pixel();
-  CandidateSet nearby;
+  CandidateSet nearby;  // free mode: records other threads add meanwhile join it at its next gather
   for (int y = tile.y0; y < tile.y1; ++y)
     for (int x = tile.x0; x < tile.x1; ++x) {
       PixelEstimate estimate;
-      nearby.invalidate();
       for (int i = 0; i < spp; ++i) estimate.add(shade_camera_sample(pass, x, y, i, nearby, stats));
       pass.film->at(x, y) = estimate.mean();
       record_samples_taken(pass, x, y, spp, stats);
@@ -118,13 +117,12 @@ void trace_adaptive(const PassContext& pass, const Tile& tile, ThreadStats& stat
   const int w = tile.x1 - tile.x0, h = tile.y1 - tile.y0;
   std::vector<PixelEstimate> estimates(size_t(w) * size_t(h));
   std::vector<uint8_t> active(estimates.size(), 1), converged(estimates.size(), 0);
-  CandidateSet nearby;  // gathered afresh for each pixel's batch: other tiles add records meanwhile
+  CandidateSet nearby;  // free mode: records other threads add meanwhile join it at its next gather
   for (int target = adaptive_min_samples(spp); ; target = std::min(spp, target + adaptive_batch(spp))) {
     for (int j = 0; j < h; ++j)
       for (int i = 0; i < w; ++i) {
         const size_t k = size_t(j) * size_t(w) + size_t(i);
         if (!active[k]) continue;
-        nearby.invalidate();
         for (int n = estimates[k].count(); n < target; ++n)
           estimates[k].add(shade_camera_sample(pass, tile.x0 + i, tile.y0 + j, n, nearby, stats));
         converged[k] = estimates[k].converged(s.noise_threshold);

@@ -1,11 +1,11 @@
 /*
- * test_pixel_candidates.cpp: a pixel's camera samples answering their lookups from one
- * gathered candidate set (tasks/cached_indirect.h) compute what walking the octree for every
+ * test_pixel_candidates.cpp: camera samples answering their lookups from a tile's gathered
+ * candidate set (tasks/cached_indirect.h) compute what walking the octree for every
  * sample computes. On the benchmark Cornell box at 1 thread, for every cache variant, and in
  * the deterministic mode at 2 threads: the same records, field for field and in the same order
  * (hits and misses are exactly the walk's), and pixels equal up to float summation order
- * (relative 1e-4). The set must also really serve: nearly every camera sample's lookup comes
- * from it.
+ * (relative 1e-4). The set must also really serve: every camera sample's lookup comes from it,
+ * and one gather serves the samples of more than one pixel.
  */
 #include <gtest/gtest.h>
 
@@ -76,13 +76,14 @@ TEST(PixelCandidates, LckComputesWhatTheWalkComputes) { expect_same_computation(
 TEST(PixelCandidates, LwComputesWhatTheWalkComputes) { expect_same_computation(CacheVariant::lw, 1, false); }
 TEST(PixelCandidates, WfComputesWhatTheWalkComputes) { expect_same_computation(CacheVariant::wf, 1, false); }
 // Without the overture every lookup is a camera sample's (one bounce: no deeper lookups), and
-// the set should answer nearly all of them, gathered about once per pixel (4 samples each).
-TEST(PixelCandidates, AnswerNearlyEveryCameraSampleLookup) {
+// the set answers all of them, gathered less than once per pixel (4 samples each): a set
+// covers a few pixels' footprints and stays with the tile from pixel to pixel.
+TEST(PixelCandidates, AnswerEveryCameraSampleLookup) {
   const Rendered sets = render(true, CacheVariant::wf, 1, false, false);
   const ThreadStats& t = sets.stats.totals;
   ASSERT_GT(t.lookups, 10000u);
-  EXPECT_GT(double(t.candidate_lookups), 0.95 * double(t.lookups));
-  EXPECT_LT(double(t.candidate_gathers), 0.35 * double(t.lookups));
+  EXPECT_EQ(t.candidate_lookups, t.lookups);
+  EXPECT_LT(double(t.candidate_gathers), 0.15 * double(t.lookups)) << t.candidate_gathers << " gathers";
 }
 
 TEST(PixelCandidates, DeterministicPassesComputeWhatTheWalkComputes) {

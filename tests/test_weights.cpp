@@ -6,11 +6,16 @@
  * A record has error 0 at its own position, reaches the threshold a exactly at distance a R_i,
  * and the normal term is sqrt(1 - cos) of the angle between the normals. The translational
  * term reproduces a linear field exactly; with no rotation the rotational term vanishes.
+ * RecordGeometry's four-at-a-time weights (record_weights.h) equal the scalar ones bit for bit.
  */
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include <cstring>
+#include <vector>
+
+#include "cache/record_weights.h"
 #include "cache/weights.h"
 #include "core/rng.h"
 
@@ -177,6 +182,57 @@ TEST(Extrapolate, RotationalTermIsCrossOfNormalsDotGradient) {
   const Vec3 trans2[3] = {Vec3(0.5f, 0, 0), Vec3(0), Vec3(0)};
   const float s = std::sin(10 * kPi / 180);
   EXPECT_NEAR(extrapolate(Vec3(2, 0, 0), tilted_from_up(10), xi, kUp, e, rot, trans2).x, 1 + 2 * s + 1, 1e-5f);
+}
+
+// The SIMD weights are the scalar test's bits, at points spread around lists of records near
+// every boundary of validity: the reach a R, the normal threshold, the in-front plane, the
+// record's own position (error 0) and normals within 1e-6 of the record's.
+TEST(RecordGeometry, WeightsEqualTheScalarTestBitForBit) {
+  Rng rng(41, 7);
+  const float accuracy = 0.35f;
+  const auto unit = [&] {
+    const Vec3 v(rng.uniform() - 0.5f, rng.uniform() - 0.5f, rng.uniform() - 0.5f);
+    return length(v) > 1e-3f ? normalize(v) : kUp;
+  };
+  int valid = 0, invalid = 0, compared = 0;
+  for (int list = 0; list < 2000; ++list) {
+    RecordGeometry geometry;
+    std::vector<Vec3> positions, normals;
+    std::vector<float> radii;
+    const int count = 1 + list % 11;  // partial steps of four too
+    for (int i = 0; i < count; ++i) {
+      positions.push_back(Vec3(rng.uniform(), rng.uniform(), rng.uniform()));
+      normals.push_back(list % 3 == 0 ? kUp : unit());
+      radii.push_back(0.05f + rng.uniform() * 0.5f);
+      geometry.add(positions.back(), normals.back(), radii.back(), accuracy);
+    }
+    ASSERT_EQ(geometry.size(), size_t(count));
+    ASSERT_EQ(geometry.padded_size() % RecordGeometry::kLanes, 0u);
+    std::vector<float> simd(geometry.padded_size()), scalar(geometry.padded_size());
+    for (int q = 0; q < 20; ++q) {
+      const size_t k = size_t(rng.uniform() * float(count)) % size_t(count);
+      // Near record k: at it, on its reach, or anywhere out to twice its reach.
+      const float scale = q % 5 == 0 ? 0.0f : (q % 5 == 1 ? 1.0f : 2.0f * rng.uniform());
+      const Vec3 x = positions[k] + unit() * (accuracy * radii[k] * scale);
+      const Vec3 n = q % 4 == 0 ? normals[k] : (q % 4 == 1 ? normalize(normals[k] + unit() * 1e-3f) : unit());
+      geometry.weights(x, n, accuracy, simd.data());
+      geometry.weights_scalar(x, n, accuracy, scalar.data());
+      ASSERT_EQ(std::memcmp(simd.data(), scalar.data(), simd.size() * sizeof(float)), 0) << "list " << list << " query " << q;
+      for (int i = 0; i < count; ++i) {
+        const Vec3 d = x - positions[size_t(i)];
+        const bool beyond = dot(d, d) >= accuracy * accuracy * radii[size_t(i)] * radii[size_t(i)];
+        const float expected =
+            beyond ? 0.0f : valid_weight(x, n, positions[size_t(i)], normals[size_t(i)], radii[size_t(i)], accuracy);
+        ASSERT_EQ(simd[size_t(i)], expected) << "list " << list << " query " << q << " record " << i;
+        (expected > 0 ? valid : invalid)++;
+        ++compared;
+      }
+      for (size_t i = size_t(count); i < simd.size(); ++i) ASSERT_EQ(simd[i], 0.0f) << "padding lane " << i;
+    }
+  }
+  EXPECT_GT(valid, 5000) << "the test must see valid records";
+  EXPECT_GT(invalid, 20000) << "and invalid ones";
+  EXPECT_GT(compared, 200000);
 }
 
 }  // namespace

@@ -3,6 +3,10 @@
  */
 #include "cache/candidates.h"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace icr {
 
 void CandidateSet::reset(Vec3 centre, float reach, uint32_t level, float accuracy) {
@@ -12,18 +16,46 @@ void CandidateSet::reset(Vec3 centre, float reach, uint32_t level, float accurac
   accuracy_ = accuracy;
   valid_ = true;
   records_.clear();
+  geometry_.clear();
   tier_ends_.clear();
 }
 
+void CandidateSet::weigh(Vec3 x, Vec3 n) const {
+  weights_.resize(geometry_.padded_size());
+  geometry_.weights(x, n, accuracy_, weights_.data());
+}
+
+// In index order, as the scalar loop summed, so the sum's bits do not depend on the weighing's
+// width. Branch-free: every record's contribution is computed and kept only where its weight is
+// positive (a select, not an add of zero, so even the sign of a zero sum is the scalar loop's);
+// which records are valid varies from lookup to lookup, and a branch on it mispredicts.
 void CandidateSet::accumulate_range(size_t begin, size_t end, Vec3 x, Vec3 n, IrradianceSum& sum) const {
+#if defined(__SSE2__)
+  __m128 total = _mm_setr_ps(sum.weighted.x, sum.weighted.y, sum.weighted.z, sum.weight);
   for (size_t i = begin; i < end; ++i) {
+    const float w = weights_[i];
     const Record& r = records_[i];
-    if (beyond_reach(x, r.position, r.radius, accuracy_)) continue;  // the octree lookup's first test too
-    add_valid_record(x, n, r.position, r.normal, r.radius, accuracy_, r.irradiance, r.rot_grad, r.trans_grad, sum);
+    const Vec3 e = extrapolate(x, n, r.position, r.normal, r.irradiance, r.rot_grad, r.trans_grad);
+    const __m128 term = _mm_setr_ps(e.x * w, e.y * w, e.z * w, w);
+    const __m128 keep = _mm_cmpgt_ps(_mm_set1_ps(w), _mm_setzero_ps());
+    total = _mm_or_ps(_mm_and_ps(keep, _mm_add_ps(total, term)), _mm_andnot_ps(keep, total));
   }
+  alignas(16) float out[4];
+  _mm_store_ps(out, total);
+  sum.weighted = Vec3(out[0], out[1], out[2]);
+  sum.weight = out[3];
+#else
+  for (size_t i = begin; i < end; ++i) {
+    const float w = weights_[i];
+    if (w == 0) continue;
+    const Record& r = records_[i];
+    add_weighted_record(x, n, r.position, r.normal, w, r.irradiance, r.rot_grad, r.trans_grad, sum);
+  }
+#endif
 }
 
 bool CandidateSet::interpolate(Vec3 x, Vec3 n, Vec3& irradiance) const {
+  weigh(x, n);
   size_t begin = 0;
   for (size_t end : tier_ends_) {
     IrradianceSum sum;
@@ -38,6 +70,7 @@ bool CandidateSet::interpolate(Vec3 x, Vec3 n, Vec3& irradiance) const {
 }
 
 void CandidateSet::accumulate(Vec3 x, Vec3 n, IrradianceSum& sum) const {
+  weigh(x, n);
   accumulate_range(0, records_.size(), x, n, sum);
 }
 

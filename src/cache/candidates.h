@@ -1,13 +1,17 @@
 /*
  * candidates.h: the records that may be valid anywhere in a small ball, copied out of a cache
- * once, so that the many lookups inside the ball (one pixel's camera samples) each scan a short
- * list instead of walking the octree.
+ * once, so that the many lookups inside the ball (the camera samples of a few neighbouring
+ * pixels) each scan a short list instead of walking the octree.
  *
  * A lookup at x inside the ball (|x - centre| <= reach) over the set answers as the cache's own
  * lookup at x does: every record whose sphere of validity reaches the ball is in the set, and
  * each lookup still applies the whole validity test (weights.h) at its own point and normal.
  * Hit or miss is therefore exactly the cache's; only the order of the weighted sum differs
  * (record index order instead of octree order), so estimates agree to rounding.
+ *
+ * Layout: the validity test reads positions, normals and radii structure-of-arrays, four
+ * records a step (record_weights.h: the same bits as weights.h's scalar test); only the valid
+ * records' irradiance and gradients are read after it, from the copied records.
  *
  * Tiers keep LW's rule (the global cache first, the thread's own records only where the global
  * one has none valid): interpolate() answers from the first tier that has a valid record;
@@ -21,6 +25,7 @@
 #include <vector>
 
 #include "cache/record.h"
+#include "cache/record_weights.h"
 #include "cache/weights.h"
 
 namespace icr {
@@ -40,7 +45,10 @@ class CandidateSet {
   size_t size() const { return records_.size(); }
 
   // Filling (the cache's gather): records of the current tier, then end_tier().
-  void add(const Record& record) { records_.push_back(record); }
+  void add(const Record& record) {
+    records_.push_back(record);
+    geometry_.add(record.position, record.normal, record.radius, accuracy_);
+  }
   void end_tier() { tier_ends_.push_back(records_.size()); }
   // Scratch for the record indices a gather collects before copying them (kept to reuse its memory).
   std::vector<uint32_t>& gather_scratch() { return scratch_; }
@@ -49,6 +57,8 @@ class CandidateSet {
   void accumulate(Vec3 x, Vec3 n, IrradianceSum& sum) const;
 
  private:
+  // The weights of every record at (x, n) into weights_ (0 where not valid).
+  void weigh(Vec3 x, Vec3 n) const;
   void accumulate_range(size_t begin, size_t end, Vec3 x, Vec3 n, IrradianceSum& sum) const;
 
   Vec3 centre_{0};
@@ -56,9 +66,11 @@ class CandidateSet {
   float accuracy_ = 1;
   uint32_t level_ = 0;
   bool valid_ = false;
-  std::vector<Record> records_;
+  std::vector<Record> records_;     // what the valid ones contribute (irradiance, gradients)
+  RecordGeometry geometry_;         // what decides validity, structure-of-arrays
   std::vector<size_t> tier_ends_;
   std::vector<uint32_t> scratch_;
+  mutable std::vector<float> weights_;  // the last weigh()'s, per record (the set is one thread's)
 };
 
 }  // namespace icr

@@ -40,19 +40,18 @@ Octree::Octree(Vec3 lo, Vec3 hi, size_t max_bytes, float accuracy)
 
 uint32_t Octree::insert(const Record& r, OctreeCounters& counters) {
   const uint32_t index = records_.allocate();
-  RecordBlock& rb = records_.block_of(index);
-  const size_t i = index % RecordBlock::kSize;
-  // Plain stores: no reader can reach slot `i` until append() publishes it with release.
-  rb.position[i] = r.position;
-  rb.normal[i] = r.normal;
-  rb.radius[i] = r.radius;
-  rb.level[i] = r.level;
-  rb.irradiance[i] = r.irradiance;
+  StoredRecord& slot = records_.block_of(index).slot[index % RecordBlock::kSize];
+  // Plain stores: no reader can reach the slot until append() publishes it with release.
+  slot.position = r.position;
+  slot.normal = r.normal;
+  slot.radius = r.radius;
+  slot.level = r.level;
+  slot.irradiance = r.irradiance;
   for (int c = 0; c < 3; ++c) {
-    rb.rot_grad[i][c] = r.rot_grad[c];
-    rb.trans_grad[i][c] = r.trans_grad[c];
+    slot.rot_grad[c] = r.rot_grad[c];
+    slot.trans_grad[c] = r.trans_grad[c];
   }
-  rb.checksum[i] = record_checksum(r);
+  slot.checksum = record_checksum(r);
 
   const float influence = accuracy_ * r.radius;
   Insertion insertion{r, index, influence, r.position - Vec3(influence), r.position + Vec3(influence), counters};
@@ -145,10 +144,9 @@ void Octree::accumulate(Vec3 x, Vec3 n, uint32_t level, IrradianceSum& sum) cons
     const Vec3 xi(entry.x, entry.y, entry.z);
     const float radius = entry.radius;
     if (beyond_reach(x, xi, radius, accuracy)) return;
-    const RecordBlock& rb = records_.block_of(id);
-    const size_t i = id % RecordBlock::kSize;
-    if (rb.level[i] != level) return;
-    add_valid_record(x, n, xi, rb.normal[i], radius, accuracy, rb.irradiance[i], rb.rot_grad[i], rb.trans_grad[i], sum);
+    const StoredRecord& r = stored(id);
+    if (r.level != level) return;
+    add_valid_record(x, n, xi, r.normal, radius, accuracy, r.irradiance, r.rot_grad, r.trans_grad, sum);
   };
   // One path: the nodes that contain x. Every record whose sphere reaches x is listed there.
   uint32_t node = root_;
@@ -193,7 +191,11 @@ void Octree::gather(Vec3 centre, float reach, uint32_t level, CandidateSet& out)
       const Vec3 d = centre - Vec3(entry.x, entry.y, entry.z);
       const float limit = accuracy * entry.radius + reach;
       if (dot(d, d) >= limit * limit) return;
-      if (records_.block_of(id).level[id % RecordBlock::kSize] == level) ids.push_back(id);
+      // The level is tested after the walk: the record's lines are fetched meanwhile.
+      const char* lines = reinterpret_cast<const char*>(&stored(id));
+      __builtin_prefetch(lines);
+      __builtin_prefetch(lines + 64);
+      ids.push_back(id);
     });
     const NodeBlock& b = nodes_.block_of(v.node);
     for (int octant = 0; octant < 8; ++octant) {
@@ -210,21 +212,21 @@ void Octree::gather(Vec3 centre, float reach, uint32_t level, CandidateSet& out)
   // A record is listed in up to 8 nodes of its depth; the ball may meet several of them.
   std::sort(ids.begin(), ids.end());
   ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-  for (uint32_t id : ids) out.add(record(id));
+  for (uint32_t id : ids)
+    if (stored(id).level == level) out.add(record(id));
 }
 
 Record Octree::record(uint32_t id) const {
-  const RecordBlock& rb = records_.block_of(id);
-  const size_t i = id % RecordBlock::kSize;
+  const StoredRecord& stored_record = stored(id);
   Record r;
-  r.position = rb.position[i];
-  r.normal = rb.normal[i];
-  r.radius = rb.radius[i];
-  r.level = rb.level[i];
-  r.irradiance = rb.irradiance[i];
+  r.position = stored_record.position;
+  r.normal = stored_record.normal;
+  r.radius = stored_record.radius;
+  r.level = stored_record.level;
+  r.irradiance = stored_record.irradiance;
   for (int c = 0; c < 3; ++c) {
-    r.rot_grad[c] = rb.rot_grad[i][c];
-    r.trans_grad[c] = rb.trans_grad[i][c];
+    r.rot_grad[c] = stored_record.rot_grad[c];
+    r.trans_grad[c] = stored_record.trans_grad[c];
   }
   return r;
 }

@@ -59,13 +59,19 @@ struct IrradianceSum {
   Vec3 estimate() const { return vmax(weighted / weight, Vec3(0)); }
 };
 
+// Adds record i's gradient-corrected estimate at (x, n) with its weight w (> 0).
+inline void add_weighted_record(Vec3 x, Vec3 n, Vec3 xi, Vec3 ni, float w, Vec3 irradiance, const Vec3 rot[3],
+                                const Vec3 trans[3], IrradianceSum& sum) {
+  sum.weighted += extrapolate(x, n, xi, ni, irradiance, rot, trans) * w;
+  sum.weight += w;
+}
+
 // Adds record i's gradient-corrected estimate at (x, n) with its weight, when it is valid there.
 inline void add_valid_record(Vec3 x, Vec3 n, Vec3 xi, Vec3 ni, float radius, float accuracy, Vec3 irradiance,
                              const Vec3 rot[3], const Vec3 trans[3], IrradianceSum& sum) {
   const float w = valid_weight(x, n, xi, ni, radius, accuracy);
   if (w == 0) return;
-  sum.weighted += extrapolate(x, n, xi, ni, irradiance, rot, trans) * w;
-  sum.weight += w;
+  add_weighted_record(x, n, xi, ni, w, irradiance, rot, trans, sum);
 }
 
 // The cheap first test of every lookup: beyond a * R_i the distance term alone reaches the
