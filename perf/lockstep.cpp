@@ -136,7 +136,7 @@ SceneDesc load_desc(const Options& o) {
   desc.render.error_metric = ErrorMetric::ward;
   if (o.spp) desc.render.spp = *o.spp;
   else if (desc.render.spp == RenderSettings{}.spp) desc.render.spp = kPaperSpp;
-  if (o.walk_lookups) desc.render.pixel_candidates = false;
+  if (o.walk_lookups) desc.render.lookups = LookupMode::walk;
   validate_camera(desc.camera, "camera");
   if (desc.render.gi != GiMode::ic) fail(o.scene + ": render.gi must be ic: the benchmark compares caches");
   return desc;

@@ -261,9 +261,10 @@ _KNOWS_WALK = {}
 def paper_lookups(tool):
     """["--walk-lookups"] where the tool has it: the paper's protocol, which the lockstep
     benchmarks (Table 1, Figure 1, the orbits, perf/speedup) keep, is one read of the shared
-    cache per camera sample. icrender's default answers a pixel's samples from one gathered
-    candidate set instead (one read per pixel), which would hide most of what the variants'
-    access control costs; perf/lookups measures that saving on its own."""
+    cache per camera sample. icrender's default (--lookups pixel) answers the samples of several
+    pixels from one gathered candidate set instead, and a pixel's later samples from its first
+    answer, which would hide most of what the variants' access control costs; perf/lookups
+    measures that saving on its own."""
     if tool not in _KNOWS_WALK:
         r = subprocess.run([tool, "--help"], capture_output=True, text=True)
         _KNOWS_WALK[tool] = "--walk-lookups" in r.stdout

@@ -47,40 +47,57 @@ bool lookup(const PassContext& pass, const SurfacePoint& sp, uint32_t level, Vec
   return with_tile_records(pass, sp, level, sum, e);
 }
 
-float candidate_reach(const PassContext& pass, const SurfacePoint& sp, float chain_length) {
+// A pixel's footprint on the surface at sp: a surface seen at a grazing angle stretches the
+// pixel along it by 1 / cos (counted up to 2x: a larger ball answers more samples but gives
+// every lookup more candidates; measured best).
+float surface_footprint(const PassContext& pass, const SurfacePoint& sp, float chain_length) {
   const Camera& camera = pass.shading.camera;
   float pixel = camera.pixel_footprint(sp.p);
   if (chain_length > 0) pixel = std::max(pixel, camera.pixel_footprint_at(chain_length));
-  // A surface seen at a grazing angle stretches the pixel along it by 1 / cos (up to 2x here:
-  // a larger ball answers more samples but gives every lookup more candidates; measured best).
   const float facing = chain_length > 0 ? 1.0f : std::fabs(dot(normalize(sp.p - camera.eye()), sp.ng));
-  return kCandidateReachPixels * pixel / std::max(facing, 0.5f);
+  return pixel / std::max(facing, 0.5f);
 }
 
 // The same lookup answered from the candidate set, gathered afresh around the point where the
-// set is stale or does not cover it.
+// set is stale or does not cover it; `heaviest`: see CandidateSet::interpolate.
 bool lookup_nearby(const PassContext& pass, const SurfacePoint& sp, uint32_t level, float chain_length,
-                   CandidateSet& nearby, ThreadStats& stats, Vec3& e) {
+                   CandidateSet& nearby, ThreadStats& stats, Vec3& e, const Record** heaviest) {
   if (!nearby.covers(sp.p, level)) {
-    pass.cache->gather(sp.p, candidate_reach(pass, sp, chain_length), level, nearby);
+    pass.cache->gather(sp.p, kCandidateReachPixels * surface_footprint(pass, sp, chain_length), level, nearby);
     ++stats.candidate_gathers;
   }
   ++stats.candidate_lookups;
-  if (!pass.tile_records) return nearby.interpolate(sp.p, sp.ns, e);
+  if (!pass.tile_records) return nearby.interpolate(sp.p, sp.ns, e, heaviest);
   IrradianceSum sum;
-  nearby.accumulate(sp.p, sp.ns, sum);
+  nearby.accumulate(sp.p, sp.ns, sum, heaviest);
   return with_tile_records(pass, sp, level, sum, e);
+}
+
+// A camera sample's lookup: its pixel's last answer where that serves (pixel_irradiance.h),
+// else the candidate set's, which the pixel then remembers.
+bool lookup_for_pixel(const PassContext& pass, const SurfacePoint& sp, float chain_length, CameraLookups& camera,
+                      ThreadStats& stats, Vec3& e) {
+  const float accuracy = pass.cache->global().accuracy();
+  if (camera.pixel && camera.pixel->answers(sp.p, sp.ns, accuracy, e)) {
+    ++stats.pixel_reuses;
+    return true;
+  }
+  const Record* heaviest = nullptr;
+  const bool found = lookup_nearby(pass, sp, 0, chain_length, *camera.nearby, stats, e, &heaviest);
+  if (found && camera.pixel) camera.pixel->remember(sp.p, surface_footprint(pass, sp, chain_length), e, heaviest);
+  return found;
 }
 
 }  // namespace
 
 Vec3 cached_indirect(const PassContext& pass, const SurfacePoint& sp, uint32_t level, ThreadStats& stats,
-                     float chain_length, CandidateSet* nearby) {
+                     float chain_length, CameraLookups* camera) {
   Vec3 e;
   const bool timed = (stats.lookups & 15) == 0;  // time 1 lookup in 16: clock reads cost more than a hit
   const auto start = timed ? Clock::now() : Clock::time_point();
   ++stats.lookups;
-  const bool found = nearby ? lookup_nearby(pass, sp, level, chain_length, *nearby, stats, e) : lookup(pass, sp, level, e);
+  const bool found = camera && camera->nearby ? lookup_for_pixel(pass, sp, chain_length, *camera, stats, e)
+                                             : lookup(pass, sp, level, e);
   if (timed) {
     const double seconds = seconds_since(start) - clock_overhead_seconds();
     stats.interpolate_seconds += 16 * std::max(0.0, seconds);
@@ -100,7 +117,7 @@ Vec3 cached_indirect(const PassContext& pass, const SurfacePoint& sp, uint32_t l
   cache_insert(pass, record, chain_length);
   // The new record lies where the pixel's next samples look. (A deterministic pass keeps it
   // with the tile's records, which every lookup reads anyway.)
-  if (nearby && !pass.tile_records) nearby->invalidate();
+  if (camera && camera->nearby && !pass.tile_records) camera->nearby->invalidate();
   ++stats.records_created;  // still this thread: the evaluation ran isolated
   stats.record_seconds += seconds_since(record_start);
   return record.irradiance;

@@ -7,6 +7,7 @@
 #include "accel/surface.h"
 #include "cache/candidates.h"
 #include "tasks/pass_context.h"
+#include "tasks/pixel_irradiance.h"
 
 namespace icr {
 
@@ -18,13 +19,20 @@ namespace icr {
 // 2.5x the gathers; 4: more candidates than the gathers saved).
 constexpr float kCandidateReachPixels = 3.0f;
 
+// What a camera sample's lookup may answer from (LookupMode): its tile's candidate set (null:
+// walk the octree) and its pixel's last answer (null: interpolate every sample).
+struct CameraLookups {
+  CandidateSet* nearby = nullptr;
+  PixelIrradiance* pixel = nullptr;
+};
+
 // `level` is the bounce level (0 at camera hits); `stats` is the calling thread's;
 // `chain_length`: see cache_insert (camera hits seen through mirrors or glass).
-// `nearby`: the calling tile's candidate set (null: walk the octree). A lookup it covers is
+// `camera` (camera hits, level 0 only; null: walk the octree): a lookup the tile's set covers is
 // answered from it; one it does not cover, and the first after this thread made a record,
 // gathers it afresh around the lookup's point (so a record made by one sample is seen by the
-// next, as in a walk).
+// next, as in a walk). With a pixel, its last answer serves where pixel_irradiance.h says.
 Vec3 cached_indirect(const PassContext& pass, const SurfacePoint& sp, uint32_t level, ThreadStats& stats,
-                     float chain_length = 0, CandidateSet* nearby = nullptr);
+                     float chain_length = 0, CameraLookups* camera = nullptr);
 
 }  // namespace icr

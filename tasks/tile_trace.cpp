@@ -34,8 +34,14 @@ void sample_2d(int i, int n, uint32_t scramble, Rng& rng, bool progressive, floa
   }
 }
 
-// `nearby`: the tile's candidate set (cached_indirect.h), shared by the samples it covers.
-Vec3 shade_camera_sample(const PassContext& pass, int px, int py, int sample, CandidateSet& nearby,
+// What a camera sample's lookups may answer from under the settings' LookupMode: the tile's
+// candidate set and the pixel's last answer (cached_indirect.h).
+CameraLookups camera_lookups(const RenderSettings& s, CandidateSet& nearby, PixelIrradiance& pixel) {
+  if (s.lookups == LookupMode::walk) return {};
+  return {&nearby, s.lookups == LookupMode::pixel ? &pixel : nullptr};
+}
+
+Vec3 shade_camera_sample(const PassContext& pass, int px, int py, int sample, CameraLookups lookups,
                          ThreadStats& stats) {
   const ShadingContext& ctx = pass.shading;
   const RenderSettings& s = ctx.settings;
@@ -61,7 +67,7 @@ Vec3 shade_camera_sample(const PassContext& pass, int px, int py, int sample, Ca
     }
     e *= 1.0f / float(light_samples);
     if (s.bounces > 0) {
-      if (s.gi == GiMode::ic) e += cached_indirect(pass, sp, 0, stats, chain_length, s.pixel_candidates ? &nearby : nullptr);
+      if (s.gi == GiMode::ic) e += cached_indirect(pass, sp, 0, stats, chain_length, &lookups);
       else if (s.gi == GiMode::path) e += path_indirect_irradiance(ctx, sp, s.bounces, rng, stats.rays);
     }
     return e;
@@ -94,12 +100,15 @@ void record_samples_taken(const PassContext& pass, int x, int y, int count, Thre
 
 // Every pixel of the tile gets samples_per_pixel() camera samples.
 void trace_fixed(const PassContext& pass, const Tile& tile, ThreadStats& stats) {
-  const int spp = pass.shading.settings.samples_per_pixel();
+  const RenderSettings& s = pass.shading.settings;
+  const int spp = s.samples_per_pixel();
   CandidateSet nearby;  // free mode: records other threads add meanwhile join it at its next gather
   for (int y = tile.y0; y < tile.y1; ++y)
     for (int x = tile.x0; x < tile.x1; ++x) {
       PixelEstimate estimate;
-      for (int i = 0; i < spp; ++i) estimate.add(shade_camera_sample(pass, x, y, i, nearby, stats));
+      PixelIrradiance pixel;
+      const CameraLookups lookups = camera_lookups(s, nearby, pixel);
+      for (int i = 0; i < spp; ++i) estimate.add(shade_camera_sample(pass, x, y, i, lookups, stats));
       pass.film->at(x, y) = estimate.mean();
       record_samples_taken(pass, x, y, spp, stats);
     }
@@ -118,13 +127,15 @@ void trace_adaptive(const PassContext& pass, const Tile& tile, ThreadStats& stat
   std::vector<PixelEstimate> estimates(size_t(w) * size_t(h));
   std::vector<uint8_t> active(estimates.size(), 1), converged(estimates.size(), 0);
   CandidateSet nearby;  // free mode: records other threads add meanwhile join it at its next gather
+  std::vector<PixelIrradiance> pixels(estimates.size());  // kept from round to round
   for (int target = adaptive_min_samples(spp); ; target = std::min(spp, target + adaptive_batch(spp))) {
     for (int j = 0; j < h; ++j)
       for (int i = 0; i < w; ++i) {
         const size_t k = size_t(j) * size_t(w) + size_t(i);
         if (!active[k]) continue;
+        const CameraLookups lookups = camera_lookups(s, nearby, pixels[k]);
         for (int n = estimates[k].count(); n < target; ++n)
-          estimates[k].add(shade_camera_sample(pass, tile.x0 + i, tile.y0 + j, n, nearby, stats));
+          estimates[k].add(shade_camera_sample(pass, tile.x0 + i, tile.y0 + j, n, lookups, stats));
         converged[k] = estimates[k].converged(s.noise_threshold);
       }
     if (target == spp) break;

@@ -54,7 +54,22 @@ void CandidateSet::accumulate_range(size_t begin, size_t end, Vec3 x, Vec3 n, Ir
 #endif
 }
 
-bool CandidateSet::interpolate(Vec3 x, Vec3 n, Vec3& irradiance) const {
+const Record* CandidateSet::heaviest_in(size_t begin, size_t end) const {
+  const Record* heaviest = nullptr;
+  float most = 0;
+  for (size_t i = begin; i < end; ++i) {
+    if (weights_[i] <= 0) continue;
+    const float error = 1.0f / (weights_[i] + 1.0f / accuracy_);
+    const float margin = (accuracy_ - error) * records_[i].radius;
+    if (margin > most) {
+      most = margin;
+      heaviest = &records_[i];
+    }
+  }
+  return heaviest;
+}
+
+bool CandidateSet::interpolate(Vec3 x, Vec3 n, Vec3& irradiance, const Record** heaviest) const {
   weigh(x, n);
   size_t begin = 0;
   for (size_t end : tier_ends_) {
@@ -62,16 +77,19 @@ bool CandidateSet::interpolate(Vec3 x, Vec3 n, Vec3& irradiance) const {
     accumulate_range(begin, end, x, n, sum);
     if (sum.found()) {
       irradiance = sum.estimate();
+      if (heaviest) *heaviest = heaviest_in(begin, end);
       return true;
     }
     begin = end;
   }
+  if (heaviest) *heaviest = nullptr;
   return false;
 }
 
-void CandidateSet::accumulate(Vec3 x, Vec3 n, IrradianceSum& sum) const {
+void CandidateSet::accumulate(Vec3 x, Vec3 n, IrradianceSum& sum, const Record** heaviest) const {
   weigh(x, n);
   accumulate_range(0, records_.size(), x, n, sum);
+  if (heaviest) *heaviest = heaviest_in(0, records_.size());
 }
 
 }  // namespace icr

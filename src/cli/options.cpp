@@ -92,12 +92,15 @@ void add_render_options(CLI::App& render, Options& o) {
   auto* overture = render.add_flag("--overture", o.overture, "prime the cache at low resolution first (default)");
   render.add_flag("--no-overture", o.no_overture, "skip the overture pass")->excludes(overture);
   render.add_flag("--no-gradients", o.no_gradients, "interpolate records without their gradients");
-  render.add_flag("--walk-lookups", o.walk_lookups,
-                  "every camera sample walks the octree (default: a pixel's samples share one gathered set of candidate records)");
+  auto* lookups = render.add_option("--lookups", o.lookups,
+                    "camera samples' cache lookups: pixel (a pixel's samples on one surface share its lookup, default), "
+                    "sample (each interpolates from its tile's candidate set) or walk (each walks the octree, the paper's)")
+      ->check(CLI::IsMember({"walk", "sample", "pixel"}));
+  render.add_flag("--walk-lookups", o.walk_lookups, "the same as --lookups walk")->excludes(lookups);
   render.add_option("--cache", o.cache, "cache variant: tra, lck, lw or wf (default)")->check(CLI::IsMember({"tra", "lck", "lw", "wf"}));
   auto* deterministic = render.add_flag("--deterministic", o.deterministic,
-                                        "the same image, records and cache for any --threads and --cache, run after run (default for one frame)");
-  render.add_flag("--free", o.free, "threads share records the moment they exist, not reproducible (default for --frames > 1)")->excludes(deterministic);
+                                        "the same image, records and cache for any --threads and --cache, run after run");
+  render.add_flag("--free", o.free, "threads share records the moment they exist, not reproducible (default)")->excludes(deterministic);
   render.add_option("--seed", o.seed, "seed of every random stream (default " + std::to_string(defaults.seed) + ")")->check(int_in(0, 4294967295LL));
   render.add_option("--frames", o.frames, "frames to render; the cache lives on between them")->check(int_in(1, 100000));
   render.add_flag("--orbit", o.orbit, "animate a 360-degree orbit of the eye around the look-at point");
@@ -128,7 +131,8 @@ void apply_overrides(const Options& o, SceneDesc& desc) {
   if (o.overture) r.overture = true;
   if (o.no_overture) r.overture = false;
   if (o.no_gradients) r.gradients = false;
-  if (o.walk_lookups) r.pixel_candidates = false;
+  if (!o.lookups.empty()) r.lookups = parse_lookup_mode(o.lookups, "--lookups");
+  if (o.walk_lookups) r.lookups = LookupMode::walk;
   if (o.seed) r.seed = *o.seed;
   if ((o.min_spacing || o.max_spacing) && !(r.max_spacing_px >= r.min_spacing_px))
     fail("--min-spacing/--max-spacing: the largest record radius (" + short_number(r.max_spacing_px) +

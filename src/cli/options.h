@@ -16,7 +16,7 @@
 namespace icr::cli {
 
 struct Options {
-  std::string scene, output, stats, gi, error_metric, cache = "wf";
+  std::string scene, output, stats, gi, error_metric, lookups, cache = "wf";
   std::vector<std::string> assets;
   int threads = 1;
   std::optional<int> spp, width, height, bounces, rays_per_record, light_samples;

@@ -24,8 +24,9 @@ struct ThreadStats {
   RayCounts rays;
   uint64_t lookups = 0;
   uint64_t interpolated = 0;
-  uint64_t candidate_gathers = 0;  // pixels' candidate sets gathered (tasks/cached_indirect.h)
+  uint64_t candidate_gathers = 0;  // tiles' candidate sets gathered (tasks/cached_indirect.h)
   uint64_t candidate_lookups = 0;  // lookups answered from such a set instead of an octree walk
+  uint64_t pixel_reuses = 0;       // camera samples that took their pixel's last answer (pixel_irradiance.h)
   uint64_t records_created = 0;
   uint64_t camera_samples = 0;     // taken by the final pass's pixels (adaptive sampling takes fewer)
   double record_seconds = 0;
@@ -36,6 +37,7 @@ struct ThreadStats {
     interpolated += o.interpolated;
     candidate_gathers += o.candidate_gathers;
     candidate_lookups += o.candidate_lookups;
+    pixel_reuses += o.pixel_reuses;
     records_created += o.records_created;
     camera_samples += o.camera_samples;
     record_seconds += o.record_seconds;

@@ -65,6 +65,7 @@ nlohmann::json stats_to_json(const RenderStats& s) {
                 {"interpolated", s.totals.interpolated},
                 {"candidate_gathers", s.totals.candidate_gathers},
                 {"candidate_lookups", s.totals.candidate_lookups},
+                {"pixel_reuses", s.totals.pixel_reuses},
                 {"hemisphere_rays", r[int(RayKind::hemisphere)]},
                 {"record_s", s.totals.record_seconds},
                 {"interpolate_s", s.totals.interpolate_seconds},

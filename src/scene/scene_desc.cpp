@@ -286,6 +286,13 @@ ErrorMetric parse_error_metric(const std::string& name, const std::string& where
 
 const char* error_metric_name(ErrorMetric metric) { return metric == ErrorMetric::hessian ? "hessian" : "ward"; }
 
+LookupMode parse_lookup_mode(const std::string& name, const std::string& where) {
+  if (name == "walk") return LookupMode::walk;
+  if (name == "sample") return LookupMode::sample;
+  if (name == "pixel") return LookupMode::pixel;
+  fail(where + ": unknown lookup mode '" + name + "' (expected walk, sample or pixel)");
+}
+
 namespace {
 
 RenderSettings read_render(const ObjectReader& r) {

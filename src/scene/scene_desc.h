@@ -49,6 +49,15 @@ enum class GiMode { none, ic, path };
 // bound (gi/hessian.h).
 enum class ErrorMetric { ward, hessian };
 
+// How a camera sample's hit looks up the cache (tasks/cached_indirect.h):
+//   walk    every sample walks the octree (the paper's one cache read per sample);
+//   sample  every sample interpolates, from its tile's gathered candidate set (the same hits,
+//           misses and, to float summation order, values as the walk);
+//   pixel   a pixel's later samples on the same surface take its last interpolated value where
+//           that lookup's heaviest record is valid at their own point too (tasks/pixel_irradiance.h):
+//           the same hits and misses, so the same records; values within a pixel's variation.
+enum class LookupMode { walk, sample, pixel };
+
 // Render settings: defaults here, overridden by the scene file's "render" block, then the CLI.
 struct RenderSettings {
   int spp = 64;                   // camera samples per pixel (at most, with adaptive sampling)
@@ -71,9 +80,7 @@ struct RenderSettings {
   // samples_per_pixel() being the most it takes. On by default: flat pixels stop at 8 samples,
   // edges and bright features take up to 64 (perf/results/quality.md).
   float noise_threshold = 0.2f;
-  // A pixel's camera samples share one gathered set of candidate records for their lookups
-  // (tasks/cached_indirect.h); false: every sample walks the octree. The same hits and misses.
-  bool pixel_candidates = true;
+  LookupMode lookups = LookupMode::pixel;
   uint32_t seed = 0;              // varies every random stream (independent renders of one scene)
 
   float accuracy_in_use() const {
@@ -120,5 +127,6 @@ void validate_render_settings(const RenderSettings& render, const std::string& w
 // "ward" or "hessian"; throws InputError naming `where` otherwise.
 ErrorMetric parse_error_metric(const std::string& name, const std::string& where);
 const char* error_metric_name(ErrorMetric metric);
+LookupMode parse_lookup_mode(const std::string& name, const std::string& where);
 
 }  // namespace icr
