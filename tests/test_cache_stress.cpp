@@ -134,7 +134,9 @@ void check_variant(CacheVariant variant, int threads, uint32_t per_thread, doubl
   EXPECT_EQ(unfound, 0u);
 }
 
-const uint32_t kPerThreadTotal = uint32_t(100000 * env_number("ICRENDER_STRESS_SCALE", 1));
+// 50,000 records a configuration, split among its threads: 9 configurations in about 5 s on 2
+// cores (the suite's budget is 30 s); the soak (ICRENDER_SOAK_SECONDS, 30 s in CI) runs longer.
+const uint32_t kPerThreadTotal = uint32_t(50000 * env_number("ICRENDER_STRESS_SCALE", 1));
 
 class SharedCacheStress : public ::testing::TestWithParam<std::tuple<CacheVariant, int>> {};
 

@@ -150,8 +150,8 @@ TEST(IrradianceCacheCounts, CornellRecordsInBandAndFallingWithAccuracy) {
   EXPECT_LT(at_default, 2900u);
   std::printf("records at the default accuracy: %llu\n", static_cast<unsigned long long>(at_default));
   uint64_t previous = UINT64_MAX;
-  for (float a : {0.1f, 0.2f, 0.3f, 0.5f, 0.8f}) {
-    const uint64_t records = records_at_accuracy(a);
+  for (float a : {0.1f, 0.25f, 0.5f, 0.8f}) {
+    const uint64_t records = a == 0.25f ? at_default : records_at_accuracy(a);
     std::printf("accuracy %.2f: %llu records\n", a, static_cast<unsigned long long>(records));
     EXPECT_LT(records, previous) << "records did not fall when accuracy grew to " << a;
     previous = records;
@@ -175,6 +175,7 @@ TEST(IrradianceCacheCounts, SecondRenderOverAFullCacheCreatesNoRecord) {
   // The same camera samples both times: adaptive sampling would let the second render's pixels,
   // interpolating a fuller cache, take samples the first never took.
   desc.render.noise_threshold = 0;
+  desc.render.spp = 4;  // each pixel's samples lie where the first render's did: 4 show it
   const Scene scene = load_scene(desc);
   RenderOptions options;
   options.cache = CacheVariant::tra;

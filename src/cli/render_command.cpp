@@ -192,8 +192,10 @@ int run_render(const Options& o, Cluster& cluster) {
     apply_overrides(o, desc);
     check_combinations(o, desc, variant);
     // Textures and the output image need the image module: load it while the meshes load (not
-    // before: a refused scene file or option costs no module load).
-    image_module.emplace();
+    // before: a refused scene file or option costs no module load). Only rank 0 writes images;
+    // another rank loads the module when a texture needs it (scene/texture.cpp), and not at all
+    // for a scene without textures (its load is 0.45 s of CPU that the ranks' cores share).
+    if (cluster.root()) image_module.emplace();
     scene = load_scene(desc);
   } catch (...) {
     setup_error = std::current_exception();
@@ -227,7 +229,7 @@ int run_render(const Options& o, Cluster& cluster) {
   // overlapped the scene loading; with a core to spare it overlaps the render as well. Ranks of
   // a distributed render always wait: ranks that share a machine share its cores (measured: 2
   // ranks of 1 thread on 2 cores, Cornell's render_s 1.31 s against 1.19 for one process).
-  if (o.threads >= int(std::thread::hardware_concurrency()) || cluster.size() > 1) {
+  if (image_module && (o.threads >= int(std::thread::hardware_concurrency()) || cluster.size() > 1)) {
     const auto t_wait = Clock::now();
     image_module->finish();
     stats.module_wait_s = seconds_since(t_wait);
