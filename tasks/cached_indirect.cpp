@@ -59,17 +59,17 @@ float surface_footprint(const PassContext& pass, const SurfacePoint& sp, float c
 }
 
 // The same lookup answered from the candidate set, gathered afresh around the point where the
-// set is stale or does not cover it; `heaviest`: see CandidateSet::interpolate.
+// set is stale or does not cover it; `anchor`: see CandidateSet::interpolate.
 bool lookup_nearby(const PassContext& pass, const SurfacePoint& sp, uint32_t level, float chain_length,
-                   CandidateSet& nearby, ThreadStats& stats, Vec3& e, const Record** heaviest) {
+                   CandidateSet& nearby, ThreadStats& stats, Vec3& e, const Record** anchor) {
   if (!nearby.covers(sp.p, level)) {
     pass.cache->gather(sp.p, kCandidateReachPixels * surface_footprint(pass, sp, chain_length), level, nearby);
     ++stats.candidate_gathers;
   }
   ++stats.candidate_lookups;
-  if (!pass.tile_records) return nearby.interpolate(sp.p, sp.ns, e, heaviest);
+  if (!pass.tile_records) return nearby.interpolate(sp.p, sp.ns, e, anchor);
   IrradianceSum sum;
-  nearby.accumulate(sp.p, sp.ns, sum, heaviest);
+  nearby.accumulate(sp.p, sp.ns, sum, anchor);
   return with_tile_records(pass, sp, level, sum, e);
 }
 
@@ -82,9 +82,9 @@ bool lookup_for_pixel(const PassContext& pass, const SurfacePoint& sp, float cha
     ++stats.pixel_reuses;
     return true;
   }
-  const Record* heaviest = nullptr;
-  const bool found = lookup_nearby(pass, sp, 0, chain_length, *camera.nearby, stats, e, &heaviest);
-  if (found && camera.pixel) camera.pixel->remember(sp.p, surface_footprint(pass, sp, chain_length), e, heaviest);
+  const Record* anchor = nullptr;
+  const bool found = lookup_nearby(pass, sp, 0, chain_length, *camera.nearby, stats, e, &anchor);
+  if (found && camera.pixel) camera.pixel->remember(sp.p, surface_footprint(pass, sp, chain_length), e, anchor);
   return found;
 }
 

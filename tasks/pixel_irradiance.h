@@ -4,14 +4,17 @@
  * of its last lookup take that lookup's value instead of interpolating again.
  *
  * A sample at (x, n) takes the value where
- *  - x lies within kPixelReuseFootprints pixel footprints of the lookup's point, and
- *  - the lookup's heaviest record (largest weight) is valid at (x, n) itself: Ward's whole
- *    test (weights.h), at the sample's own point and normal.
+ *  - x lies within kPixelReuseFootprints of the pixel's footprints on the surface (stretched
+ *    where it is seen at a grazing angle) of the lookup's point, and
+ *  - the lookup's anchor (its valid record whose validity reaches farthest beyond the lookup's
+ *    point, CandidateSet::interpolate) is valid at (x, n) itself: Ward's whole test
+ *    (weights.h), at the sample's own point and normal.
  * The second rule keeps the cache's computation exact: the sample's own lookup would have hit
  * (that record alone makes it a hit), so no record is made or missed that a lookup per sample
- * would not make: the same records, in the same order at 1 thread. Only the value differs, by
- * the irradiance's change across a pixel (gradient-corrected: a small fraction of the noise;
- * measured in perf/results/lookups.md).
+ * would not make: with fixed sampling, the same records in the same order at 1 thread (with
+ * adaptive sampling a pixel's values decide how many samples it takes, so a pixel at the noise
+ * threshold may take another batch). Only the value differs, by the irradiance's change across
+ * a pixel (a small fraction of the pixel noise: test_pixel_candidates, perf/results/lookups.md).
  *
  * One per pixel, kept through adaptive sampling's rounds; a miss or a sample elsewhere looks up
  * as usual and its answer replaces the pixel's.
@@ -22,22 +25,24 @@
 
 namespace icr {
 
-// How near the point of the pixel's lookup a sample must hit, in pixel footprints there: a
-// pixel's samples lie within about 1.4 footprints of each other on a surface facing the camera.
+// How near the point of the pixel's lookup a sample must hit, in footprints on the surface: a
+// pixel's samples lie within about 1.4 of each other. Measured on Cornell: 82% of the camera
+// samples' lookups take their pixel's answer (2.0: 85%, with a third more image difference).
 constexpr float kPixelReuseFootprints = 1.5f;
 
 class PixelIrradiance {
  public:
-  // The answer of a lookup at x that hit, and its heaviest valid record (null: none is kept).
-  void remember(Vec3 x, float footprint, Vec3 irradiance, const Record* heaviest) {
-    known_ = heaviest != nullptr;
+  // The answer of a lookup at x that hit, and its anchor (null: nothing is kept). `footprint`:
+  // the pixel's on the surface at x.
+  void remember(Vec3 x, float footprint, Vec3 irradiance, const Record* anchor) {
+    known_ = anchor != nullptr;
     if (!known_) return;
     point_ = x;
     reach2_ = (kPixelReuseFootprints * footprint) * (kPixelReuseFootprints * footprint);
     irradiance_ = irradiance;
-    anchor_position_ = heaviest->position;
-    anchor_normal_ = heaviest->normal;
-    anchor_radius_ = heaviest->radius;
+    anchor_position_ = anchor->position;
+    anchor_normal_ = anchor->normal;
+    anchor_radius_ = anchor->radius;
   }
 
   // The remembered irradiance, where it answers a sample at (x, n) (see above).

@@ -54,8 +54,8 @@ void CandidateSet::accumulate_range(size_t begin, size_t end, Vec3 x, Vec3 n, Ir
 #endif
 }
 
-const Record* CandidateSet::heaviest_in(size_t begin, size_t end) const {
-  const Record* heaviest = nullptr;
+const Record* CandidateSet::anchor_in(size_t begin, size_t end) const {
+  const Record* anchor = nullptr;
   float most = 0;
   for (size_t i = begin; i < end; ++i) {
     if (weights_[i] <= 0) continue;
@@ -63,13 +63,13 @@ const Record* CandidateSet::heaviest_in(size_t begin, size_t end) const {
     const float margin = (accuracy_ - error) * records_[i].radius;
     if (margin > most) {
       most = margin;
-      heaviest = &records_[i];
+      anchor = &records_[i];
     }
   }
-  return heaviest;
+  return anchor;
 }
 
-bool CandidateSet::interpolate(Vec3 x, Vec3 n, Vec3& irradiance, const Record** heaviest) const {
+bool CandidateSet::interpolate(Vec3 x, Vec3 n, Vec3& irradiance, const Record** anchor) const {
   weigh(x, n);
   size_t begin = 0;
   for (size_t end : tier_ends_) {
@@ -77,19 +77,19 @@ bool CandidateSet::interpolate(Vec3 x, Vec3 n, Vec3& irradiance, const Record** 
     accumulate_range(begin, end, x, n, sum);
     if (sum.found()) {
       irradiance = sum.estimate();
-      if (heaviest) *heaviest = heaviest_in(begin, end);
+      if (anchor) *anchor = anchor_in(begin, end);
       return true;
     }
     begin = end;
   }
-  if (heaviest) *heaviest = nullptr;
+  if (anchor) *anchor = nullptr;
   return false;
 }
 
-void CandidateSet::accumulate(Vec3 x, Vec3 n, IrradianceSum& sum, const Record** heaviest) const {
+void CandidateSet::accumulate(Vec3 x, Vec3 n, IrradianceSum& sum, const Record** anchor) const {
   weigh(x, n);
   accumulate_range(0, records_.size(), x, n, sum);
-  if (heaviest) *heaviest = heaviest_in(0, records_.size());
+  if (anchor) *anchor = anchor_in(0, records_.size());
 }
 
 }  // namespace icr

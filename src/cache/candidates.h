@@ -53,17 +53,17 @@ class CandidateSet {
   // Scratch for the record indices a gather collects before copying them (kept to reuse its memory).
   std::vector<uint32_t>& gather_scratch() { return scratch_; }
 
-  // `heaviest` (optional): set to the valid record of largest weight at (x, n) (of the tier that
-  // answered), or null where none is valid.
-  bool interpolate(Vec3 x, Vec3 n, Vec3& irradiance, const Record** heaviest = nullptr) const;
-  void accumulate(Vec3 x, Vec3 n, IrradianceSum& sum, const Record** heaviest = nullptr) const;
+  // `anchor` (optional): set to the valid record at (x, n) (of the tier that answered) whose
+  // validity reaches farthest beyond x, (a - e_i) R_i, or null where none is valid.
+  bool interpolate(Vec3 x, Vec3 n, Vec3& irradiance, const Record** anchor = nullptr) const;
+  void accumulate(Vec3 x, Vec3 n, IrradianceSum& sum, const Record** anchor = nullptr) const;
 
  private:
   // The weights of every record at (x, n) into weights_ (0 where not valid).
   void weigh(Vec3 x, Vec3 n) const;
   void accumulate_range(size_t begin, size_t end, Vec3 x, Vec3 n, IrradianceSum& sum) const;
-  // The record of largest weight in [begin, end) (the first of equals), null where all are 0.
-  const Record* heaviest_in(size_t begin, size_t end) const;
+  // The valid record in [begin, end) of largest (a - e_i) R_i (the first of equals), null where none is valid.
+  const Record* anchor_in(size_t begin, size_t end) const;
 
   Vec3 centre_{0};
   float reach_ = 0;
