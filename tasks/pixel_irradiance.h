@@ -27,7 +27,7 @@ namespace icr {
 
 // How near the point of the pixel's lookup a sample must hit, in footprints on the surface: a
 // pixel's samples lie within about 1.4 of each other. Measured on Cornell: 82% of the camera
-// samples' lookups take their pixel's answer (2.0: 85%, with a third more image difference).
+// samples' lookups take their pixel's answer (2.0: 85%, with a fifth more image difference).
 constexpr float kPixelReuseFootprints = 1.5f;
 
 class PixelIrradiance {
