@@ -10,12 +10,16 @@
 
 #include "cache/cache.h"
 #include "core/defaults.h"
+#include "core/large_buffer.h"
 #include "core/progress.h"
 #include "film/film.h"
 #include "gi/context.h"
 #include "tasks/tile_records.h"
 
 namespace icr {
+
+// Camera samples each pixel took, row-major (a frame's worth: a large buffer).
+using SampleCounts = std::vector<uint32_t, LargeBufferAllocator<uint32_t>>;
 
 struct PassContext {
   ShadingContext shading;
@@ -26,7 +30,7 @@ struct PassContext {
   tbb::enumerable_thread_specific<ThreadStats>* stats = nullptr;
   Progress* progress = nullptr;            // null: no progress display
   TileRecords* tile_records = nullptr;     // deterministic pass: this tile's records; null: free mode
-  std::vector<uint32_t>* samples_taken = nullptr;  // camera samples of each pixel (row-major); null: not kept
+  SampleCounts* samples_taken = nullptr;  // camera samples of each pixel (row-major); null: not kept
 };
 
 struct Tile {

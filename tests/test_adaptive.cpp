@@ -64,7 +64,7 @@ TEST(ProgressiveSequence, EveryPrefixCoversTheSquareEvenly) {
 
 struct AdaptiveRender {
   Film film;
-  std::vector<uint32_t> samples;
+  SampleCounts samples;
   RenderStats stats;
 };
 

@@ -31,7 +31,7 @@ namespace icr {
 namespace {
 
 struct Result {
-  std::vector<Vec3> pixels;
+  decltype(Film::pixels) pixels;
   std::vector<Record> records;  // index order
   std::vector<char> cache_file;
 };

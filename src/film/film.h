@@ -4,13 +4,14 @@
 #pragma once
 #include <vector>
 
+#include "core/large_buffer.h"
 #include "core/math.h"
 
 namespace icr {
 
 struct Film {
   int width = 0, height = 0;
-  std::vector<Vec3> pixels;
+  std::vector<Vec3, LargeBufferAllocator<Vec3>> pixels;
   Film() = default;
   Film(int w, int h) : width(w), height(h), pixels(size_t(w) * size_t(h)) {}
   Vec3& at(int x, int y) { return pixels[size_t(y) * size_t(width) + size_t(x)]; }

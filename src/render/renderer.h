@@ -18,6 +18,7 @@
 #include "render/cluster.h"
 #include "render/stats.h"
 #include "scene/scene.h"
+#include "tasks/pass_context.h"
 
 namespace icr {
 
@@ -50,7 +51,7 @@ class Renderer {
   Cluster& cluster() { return *cluster_; }
   // The camera samples each pixel of the last frame took (row-major): spp everywhere unless
   // adaptive sampling (noise_threshold) stopped some early.
-  const std::vector<uint32_t>& samples_taken() const { return samples_taken_; }
+  const SampleCounts& samples_taken() const { return samples_taken_; }
 
  private:
   Film render_frame_in_arena(RenderStats& stats);
@@ -64,7 +65,7 @@ class Renderer {
   std::unique_ptr<Cluster> own_cluster_;  // when options.cluster is null
   Cluster* cluster_ = nullptr;
   double accel_seconds_ = 0;
-  std::vector<uint32_t> samples_taken_;
+  SampleCounts samples_taken_;
 };
 
 }  // namespace icr

@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "core/large_buffer.h"
 #include "core/math.h"
 
 namespace icr {
@@ -33,7 +34,7 @@ class Texture {
  private:
   struct Level {
     int width = 0, height = 0;
-    std::vector<Vec3> pixels;
+    std::vector<Vec3, LargeBufferAllocator<Vec3>> pixels;
     Vec3 texel(int x, int y) const { return pixels[size_t(y) * size_t(width) + size_t(x)]; }
     Vec3 bilinear(float u, float v) const;
     Level box_filtered(int max_side) const;
