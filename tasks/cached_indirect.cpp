@@ -77,8 +77,7 @@ bool lookup_nearby(const PassContext& pass, const SurfacePoint& sp, uint32_t lev
 // else the candidate set's, which the pixel then remembers.
 bool lookup_for_pixel(const PassContext& pass, const SurfacePoint& sp, float chain_length, CameraLookups& camera,
                       ThreadStats& stats, Vec3& e) {
-  const float accuracy = pass.cache->global().accuracy();
-  if (camera.pixel && camera.pixel->answers(sp.p, sp.ns, accuracy, e)) {
+  if (camera.pixel && camera.pixel->answers(sp.p, sp.ns, pass.cache->global().accuracy(), e)) {
     ++stats.pixel_reuses;
     return true;
   }

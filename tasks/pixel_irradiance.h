@@ -50,9 +50,7 @@ class PixelIrradiance {
     if (!known_) return false;
     const Vec3 d = x - point_;
     if (dot(d, d) > reach2_) return false;
-    if (beyond_reach(x, anchor_position_, anchor_radius_, accuracy) ||
-        valid_weight(x, n, anchor_position_, anchor_normal_, anchor_radius_, accuracy) == 0)
-      return false;
+    if (lookup_weight(x, n, anchor_position_, anchor_normal_, anchor_radius_, accuracy) == 0) return false;
     irradiance = irradiance_;
     return true;
   }

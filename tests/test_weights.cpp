@@ -197,6 +197,7 @@ TEST(RecordGeometry, WeightsEqualTheScalarTestBitForBit) {
   int valid = 0, invalid = 0, compared = 0;
   for (int list = 0; list < 2000; ++list) {
     RecordGeometry geometry;
+    geometry.reset(accuracy);
     std::vector<Vec3> positions, normals;
     std::vector<float> radii;
     const int count = 1 + list % 11;  // partial steps of four too
@@ -204,7 +205,7 @@ TEST(RecordGeometry, WeightsEqualTheScalarTestBitForBit) {
       positions.push_back(Vec3(rng.uniform(), rng.uniform(), rng.uniform()));
       normals.push_back(list % 3 == 0 ? kUp : unit());
       radii.push_back(0.05f + rng.uniform() * 0.5f);
-      geometry.add(positions.back(), normals.back(), radii.back(), accuracy);
+      geometry.add(positions.back(), normals.back(), radii.back());
     }
     ASSERT_EQ(geometry.size(), size_t(count));
     ASSERT_EQ(geometry.padded_size() % RecordGeometry::kLanes, 0u);
@@ -215,8 +216,8 @@ TEST(RecordGeometry, WeightsEqualTheScalarTestBitForBit) {
       const float scale = q % 5 == 0 ? 0.0f : (q % 5 == 1 ? 1.0f : 2.0f * rng.uniform());
       const Vec3 x = positions[k] + unit() * (accuracy * radii[k] * scale);
       const Vec3 n = q % 4 == 0 ? normals[k] : (q % 4 == 1 ? normalize(normals[k] + unit() * 1e-3f) : unit());
-      geometry.weights(x, n, accuracy, simd.data());
-      geometry.weights_scalar(x, n, accuracy, scalar.data());
+      geometry.weights(x, n, simd.data());
+      geometry.weights_scalar(x, n, scalar.data());
       ASSERT_EQ(std::memcmp(simd.data(), scalar.data(), simd.size() * sizeof(float)), 0) << "list " << list << " query " << q;
       for (int i = 0; i < count; ++i) {
         const Vec3 d = x - positions[size_t(i)];

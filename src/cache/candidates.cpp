@@ -16,13 +16,13 @@ void CandidateSet::reset(Vec3 centre, float reach, uint32_t level, float accurac
   accuracy_ = accuracy;
   valid_ = true;
   records_.clear();
-  geometry_.clear();
+  geometry_.reset(accuracy);
   tier_ends_.clear();
 }
 
 void CandidateSet::weigh(Vec3 x, Vec3 n) const {
   weights_.resize(geometry_.padded_size());
-  geometry_.weights(x, n, accuracy_, weights_.data());
+  geometry_.weights(x, n, weights_.data());
 }
 
 // In index order, as the scalar loop summed, so the sum's bits do not depend on the weighing's

@@ -36,7 +36,6 @@ class CandidateSet {
   void reset(Vec3 centre, float reach, uint32_t level, float accuracy);
   // Stale (a record was just added to the cache): the next lookup gathers afresh.
   void invalidate() { valid_ = false; }
-  bool valid() const { return valid_; }
   // Whether a lookup at x of `level` may be answered from the set.
   bool covers(Vec3 x, uint32_t level) const {
     const Vec3 d = x - centre_;
@@ -47,7 +46,7 @@ class CandidateSet {
   // Filling (the cache's gather): records of the current tier, then end_tier().
   void add(const Record& record) {
     records_.push_back(record);
-    geometry_.add(record.position, record.normal, record.radius, accuracy_);
+    geometry_.add(record.position, record.normal, record.radius);
   }
   void end_tier() { tier_ends_.push_back(records_.size()); }
   // Scratch for the record indices a gather collects before copying them (kept to reuse its memory).

@@ -11,38 +11,36 @@
 
 namespace icr {
 
-void RecordGeometry::clear() {
+void RecordGeometry::reset(float accuracy) {
+  accuracy_ = accuracy;
   size_ = 0;
   for (auto* v : {&px_, &py_, &pz_, &nx_, &ny_, &nz_, &radius_, &reach2_}) v->clear();
 }
 
-void RecordGeometry::add(Vec3 position, Vec3 normal, float radius, float accuracy) {
+void RecordGeometry::add(Vec3 position, Vec3 normal, float radius) {
   // Overwrite the first padding lane, or open a new step of padding lanes.
   if (size_ == px_.size())
     for (size_t lane = 0; lane < kLanes; ++lane) {
       px_.push_back(0), py_.push_back(0), pz_.push_back(0);
       nx_.push_back(0), ny_.push_back(0), nz_.push_back(1);
-      radius_.push_back(1), reach2_.push_back(-1);
+      radius_.push_back(0), reach2_.push_back(0);
     }
   const size_t i = size_++;
   px_[i] = position.x, py_[i] = position.y, pz_[i] = position.z;
   nx_[i] = normal.x, ny_[i] = normal.y, nz_[i] = normal.z;
   radius_[i] = radius;
-  reach2_[i] = accuracy * accuracy * radius * radius;
+  reach2_[i] = accuracy_ * accuracy_ * radius * radius;
 }
 
-void RecordGeometry::weights_scalar(Vec3 x, Vec3 n, float accuracy, float* w) const {
-  for (size_t i = 0; i < padded_size(); ++i) {
-    const Vec3 xi(px_[i], py_[i], pz_[i]), ni(nx_[i], ny_[i], nz_[i]);
-    const Vec3 d = x - xi;
-    w[i] = dot(d, d) >= reach2_[i] ? 0.0f : valid_weight(x, n, xi, ni, radius_[i], accuracy);
-  }
+void RecordGeometry::weights_scalar(Vec3 x, Vec3 n, float* w) const {
+  for (size_t i = 0; i < padded_size(); ++i)
+    w[i] = lookup_weight(x, n, Vec3(px_[i], py_[i], pz_[i]), Vec3(nx_[i], ny_[i], nz_[i]), radius_[i], accuracy_);
 }
 
 #if defined(__SSE2__)
-void RecordGeometry::weights(Vec3 x, Vec3 n, float accuracy, float* w) const {
+void RecordGeometry::weights(Vec3 x, Vec3 n, float* w) const {
   const __m128 zero = _mm_setzero_ps(), half = _mm_set1_ps(0.5f);
-  const __m128 a = _mm_set1_ps(accuracy), inv_a = _mm_set1_ps(1.0f / accuracy);
+  const __m128 a = _mm_set1_ps(accuracy_), inv_a = _mm_set1_ps(1.0f / accuracy_);
   const __m128 xx = _mm_set1_ps(x.x), xy = _mm_set1_ps(x.y), xz = _mm_set1_ps(x.z);
   const __m128 nnx = _mm_set1_ps(n.x), nny = _mm_set1_ps(n.y), nnz = _mm_set1_ps(n.z);
   for (size_t i = 0; i < padded_size(); i += kLanes) {
@@ -70,7 +68,7 @@ void RecordGeometry::weights(Vec3 x, Vec3 n, float accuracy, float* w) const {
   }
 }
 #else
-void RecordGeometry::weights(Vec3 x, Vec3 n, float accuracy, float* w) const { weights_scalar(x, n, accuracy, w); }
+void RecordGeometry::weights(Vec3 x, Vec3 n, float* w) const { weights_scalar(x, n, w); }
 #endif
 
 }  // namespace icr

@@ -81,4 +81,10 @@ inline bool beyond_reach(Vec3 x, Vec3 xi, float radius, float accuracy) {
   return dot(d, d) >= accuracy * accuracy * radius * radius;
 }
 
+// Record i's weight at (x, n) as a lookup computes it: the distance test first, then the whole
+// validity test (0 where the record is not valid).
+inline float lookup_weight(Vec3 x, Vec3 n, Vec3 xi, Vec3 ni, float radius, float accuracy) {
+  return beyond_reach(x, xi, radius, accuracy) ? 0.0f : valid_weight(x, n, xi, ni, radius, accuracy);
+}
+
 }  // namespace icr
