@@ -154,8 +154,11 @@ TEST(Mpi, AKilledRankEndsTheRunWithoutAnImage) {
   REQUIRE_MPI();
   TempDir dir;
   const fs::path image = dir.path() / "killed.exr";
-  // Rank 1 is killed a second into a render that takes several: the run must end soon after.
-  const std::string render_args = "render " + kScene + " -o " + image.string() + " --quiet --threads 1 --spp 16";
+  // Rank 1 is killed a second into a render that takes a minute on one core (every pixel takes all
+  // 1024 samples, so no speed-up of the renderer brings the end before the kill): the run must end
+  // soon after.
+  const std::string render_args =
+      "render " + kScene + " -o " + image.string() + " --quiet --threads 1 --spp 1024 --noise-threshold 0";
   const std::string script = "if [ \"$OMPI_COMM_WORLD_RANK\" = 1 ]; then (sleep 1; kill -9 $$) & fi; exec " +
                              std::string(ICRENDER_BIN) + " " + render_args;
   const auto start = std::chrono::steady_clock::now();
