@@ -38,6 +38,22 @@ find_package(PkgConfig REQUIRED)
 # Debian's OpenImageIO CMake package names /usr/include/opencv4; pkg-config does not.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
+# jemalloc for the executables that render, with huge pages (src/cli/malloc_conf.cpp). Off in the
+# sanitizer builds: their runtimes replace malloc themselves.
+if(ICRENDER_TSAN OR ICRENDER_ASAN OR ICRENDER_FUZZ)
+  set(jemalloc_default OFF)
+else()
+  set(jemalloc_default ON)
+endif()
+option(ICRENDER_JEMALLOC "Link the executables that render against jemalloc (transparent huge pages)" ${jemalloc_default})
+add_library(icr_malloc INTERFACE)
+if(ICRENDER_JEMALLOC)
+  pkg_check_modules(JEMALLOC REQUIRED IMPORTED_TARGET jemalloc)
+  target_sources(icr_malloc INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/malloc_conf.cpp)
+  target_link_libraries(icr_malloc INTERFACE PkgConfig::JEMALLOC)
+  target_compile_definitions(icr_malloc INTERFACE ICRENDER_JEMALLOC=1)
+endif()
+
 # One static library per part, stacked one way (each depends only on parts listed before it):
 #   core < scene < accel < light < cache < gi < film < tasks < render < cli
 # A part's include root holds only a link to its own folder, and a part sees the roots of the
@@ -112,7 +128,7 @@ target_compile_definitions(icr_cli PRIVATE ICRENDER_VERSION="${PROJECT_VERSION}"
 # --version names OpenImageIO's version from its header alone: no library is loaded for it.
 target_include_directories(icr_cli PRIVATE $<TARGET_PROPERTY:PkgConfig::OIIO,INTERFACE_INCLUDE_DIRECTORIES>)
 add_executable(icrender src/cli/main.cpp)
-target_link_libraries(icrender PRIVATE icr_cli)
+target_link_libraries(icrender PRIVATE icr_cli icr_malloc)
 add_dependencies(icrender icrender_oiio)
 if(ICRENDER_MPI)
   add_dependencies(icrender icrender_mpi)

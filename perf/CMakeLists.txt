@@ -10,8 +10,8 @@ endif()
 
 # Animation benchmark: cache variants rendered frame by frame in one process (perf/animation).
 add_executable(icrender-lockstep lockstep.cpp)
-target_link_libraries(icrender-lockstep PRIVATE icrender_core CLI11::CLI11)
+target_link_libraries(icrender-lockstep PRIVATE icrender_core CLI11::CLI11 icr_malloc)
 
 # The ray-casting limit of a render's own rays (perf/raylimit).
 add_executable(icrender-raylimit raylimit.cpp)
-target_link_libraries(icrender-raylimit PRIVATE icrender_core CLI11::CLI11)
+target_link_libraries(icrender-raylimit PRIVATE icrender_core CLI11::CLI11 icr_malloc)

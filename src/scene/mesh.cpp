@@ -116,12 +116,18 @@ std::optional<long long> parse_index(const std::string& token) {
   return v;
 }
 
+// The whole file in one allocation of its size: a growing buffer and its copy would touch three
+// times the pages, and a fresh page costs a fault (~12 us on the machines we measure).
 std::string read_text(const std::filesystem::path& file, const std::string& what) {
+  std::error_code ec;
+  const bool regular = std::filesystem::is_regular_file(file, ec);
+  const uintmax_t size = regular ? std::filesystem::file_size(file, ec) : 0;
   std::ifstream in(file, std::ios::binary);
-  std::stringstream text;
-  if (in) text << in.rdbuf();
-  if (!in || in.bad()) fail(file.string() + ": cannot read " + what);
-  return text.str();
+  if (!regular || ec || !in) fail(file.string() + ": cannot read " + what);
+  std::string text(size_t(size), '\0');
+  in.read(text.data(), std::streamsize(text.size()));
+  if (size_t(in.gcount()) != text.size()) fail(file.string() + ": cannot read " + what);
+  return text;
 }
 
 // The MTL terms that tinyobjloader gives a default of its own when absent (Ni 1, Ks 0, Tf 0,

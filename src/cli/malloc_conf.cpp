@@ -1,0 +1,15 @@
+/*
+ * malloc_conf.cpp: jemalloc's options, compiled into the executables that render (icrender,
+ * icrender-lockstep, icrender-raylimit) when they link jemalloc (ICRENDER_JEMALLOC).
+ *   thp:always          every heap mapping asks for transparent huge pages (MADV_HUGEPAGE). The
+ *                       kernels we run on give huge pages only where asked (THP "madvise"), and
+ *                       each fresh 4 KiB page costs a fault (~12 us here): parsing a 331k-triangle
+ *                       OBJ touched ~50k of them, a third of its load time.
+ *   metadata_thp:auto   jemalloc's own metadata too, once it is large.
+ * MALLOC_CONF in the environment is read after these and overrides them.
+ */
+extern "C" {
+// jemalloc looks this weak symbol up when it starts; `used` keeps the otherwise unreferenced
+// definition in the link.
+__attribute__((used, visibility("default"))) const char* malloc_conf = "thp:always,metadata_thp:auto";
+}
