@@ -64,7 +64,7 @@ void add_render_options(CLI::App& render, Options& o) {
   const RenderSettings defaults;  // the help names the defaults where they are set
   render.add_option("scene", o.scene, "scene file (JSON)")->required();
   render.add_option("-o,--output", o.output, "output image (.exr, .png or .hdr)")->required();
-  render.add_option("--threads", o.threads, "TBB threads (may exceed the cores)")->check(int_in(1, 4096));
+  render.add_option("--threads", o.threads, "TBB threads, may exceed the cores (default: every core; 1 with --cache tra)")->check(int_in(1, 4096));
   render.add_option("--spp", o.spp, "camera samples per pixel, the most a pixel takes with adaptive sampling (default " +
                                         std::to_string(defaults.spp) + ")")->check(int_in(1, 65536));
   render.add_option("--width", o.width, "image width in pixels")->check(int_in(1, 16384));

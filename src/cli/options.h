@@ -18,7 +18,7 @@ namespace icr::cli {
 struct Options {
   std::string scene, output, stats, gi, error_metric, lookups, cache = "wf";
   std::vector<std::string> assets;
-  int threads = 1;
+  std::optional<int> threads;  // unset: every core (render_command.cpp, thread_count)
   std::optional<int> spp, width, height, bounces, rays_per_record, light_samples;
   std::optional<float> accuracy, min_spacing, max_spacing, noise_threshold;
   bool overture = false, no_overture = false, no_gradients = false, walk_lookups = false, quiet = false;

@@ -7,6 +7,7 @@
  */
 #include "cli/render_command.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <exception>
@@ -15,6 +16,7 @@
 #include <thread>
 
 #include <sys/resource.h>
+#include <tbb/info.h>
 #include <unistd.h>
 
 #include "cache/cache_file.h"
@@ -55,7 +57,7 @@ void check_output_files(const Options& o) {
 }
 
 void check_combinations(const Options& o, const SceneDesc& desc, CacheVariant variant) {
-  if (variant == CacheVariant::tra && o.threads > 1)
+  if (variant == CacheVariant::tra && o.threads && *o.threads > 1)
     fail("--cache tra: the traditional cache is single-threaded; use --threads 1 or another variant");
   if ((!o.cache_in.empty() || !o.cache_out.empty()) && desc.render.gi != GiMode::ic)
     fail(std::string(o.cache_in.empty() ? "--cache-out" : "--cache-in") + ": needs --gi ic");
@@ -82,10 +84,21 @@ void warn(const Options& o, RenderStats& stats, const std::string& warning) {
 // cannot share them (perf/results/determinism.md): above the 10% that would make it the default.
 bool deterministic_mode(const Options& o) { return o.deterministic && !o.free; }
 
+// --threads when given. Otherwise every core TBB may use (its default concurrency, which follows
+// the process's affinity mask), shared among the ranks mpirun started on this machine; and 1 for
+// the traditional cache, which is single-threaded.
+int thread_count(const Options& o, CacheVariant variant) {
+  if (o.threads) return *o.threads;
+  if (variant == CacheVariant::tra) return 1;
+  int ranks_here = 1;
+  if (const char* local = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE")) ranks_here = std::max(1, std::atoi(local));
+  return std::max(1, tbb::info::default_concurrency() / ranks_here);
+}
+
 RenderOptions render_options(const Options& o, CacheVariant variant, Cluster& cluster) {
   RenderOptions options;
   options.cluster = &cluster;
-  options.threads = o.threads;
+  options.threads = thread_count(o, variant);
   options.cache = variant;
   options.tile = o.tile;
   options.cache_max_bytes = size_t(o.cache_mb) << 20;
@@ -211,7 +224,7 @@ int run_render(const Options& o, Cluster& cluster) {
   std::optional<Renderer> renderer_slot;
   const uint64_t fingerprint = scene_fingerprint(scene);
   try {
-    renderer_slot.emplace(scene, desc, render_options(o, variant, cluster));  // runs its frames in an arena of o.threads
+    renderer_slot.emplace(scene, desc, render_options(o, variant, cluster));  // runs its frames in an arena of thread_count()
     if (!o.cache_in.empty()) {
       const uint64_t loaded =
           with_context("--cache-in", [&] { return load_cache(o.cache_in, *renderer_slot->cache(), fingerprint); });
@@ -229,7 +242,7 @@ int run_render(const Options& o, Cluster& cluster) {
   // overlapped the scene loading; with a core to spare it overlaps the render as well. Ranks of
   // a distributed render always wait: ranks that share a machine share its cores (measured: 2
   // ranks of 1 thread on 2 cores, Cornell's render_s 1.31 s against 1.19 for one process).
-  if (image_module && (o.threads >= int(std::thread::hardware_concurrency()) || cluster.size() > 1)) {
+  if (image_module && (thread_count(o, variant) >= int(std::thread::hardware_concurrency()) || cluster.size() > 1)) {
     const auto t_wait = Clock::now();
     image_module->finish();
     stats.module_wait_s = seconds_since(t_wait);
