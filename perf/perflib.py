@@ -207,21 +207,36 @@ class RenderError(RuntimeError):
     pass
 
 
-def render(scene, args, out_dir, image="image.exr", stats="stats.json", fatal=True, label=None, wrapper=()):
+# The CLI's defaults that changed under these scripts, pinned so that a script measures what it did
+# before and builds on either side of the change compare alike: one thread unless --threads is
+# given (the default became every core), and the render waits for the image module (it starts
+# while the module loads now) so that render_s is the render's alone; render(alone=False) lets it
+# overlap, as a user's render does.
+def _pinned(args, alone):
+    pinned = [] if "--threads" in args else ["--threads", "1"]
+    env = dict(os.environ, ICRENDER_RENDER_ALONE="1" if alone else "0")
+    return pinned, env
+
+
+def render(scene, args, out_dir, image="image.exr", stats="stats.json", fatal=True, label=None, wrapper=(),
+           alone=True):
     """Runs `icrender render SCENE -o OUT_DIR/IMAGE --stats OUT_DIR/STATS --quiet ARGS` (scene
     relative to the repository root) and returns its --stats JSON, plus "_wall_s" and "_cpu_s" (the
     process's wall and CPU seconds, loading included), "_cores" (their ratio: the cores it actually
     got) and "_image" (the image's path). label: logged to stderr first. wrapper: a command the
-    render runs under (e.g. perf record ... --). On failure: exits (fatal) or raises RenderError."""
+    render runs under (e.g. perf record ... --). alone: see _pinned. On failure: exits (fatal) or
+    raises RenderError."""
     require_binary()
     stats_path = os.path.join(out_dir, stats)
     image = os.path.join(out_dir, image)
     cmd = list(wrapper) + [BIN, "render", os.path.join(ROOT, scene), "-o", image, "--stats", stats_path,
                            "--quiet"] + free_unless_asked(BIN, args) + list(args)
+    pinned, env = _pinned(args, alone)
+    cmd += pinned
     if label:
         print("perf: %s" % label, file=sys.stderr, flush=True)
     before, started = resource.getrusage(resource.RUSAGE_CHILDREN), time.monotonic()
-    result = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
+    result = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT, env=env)
     wall = time.monotonic() - started
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     if result.returncode != 0:

@@ -13,7 +13,7 @@
 #include <exception>
 #include <iostream>
 #include <optional>
-#include <thread>
+#include <string_view>
 
 #include <sys/resource.h>
 #include <tbb/info.h>
@@ -83,6 +83,12 @@ void warn(const Options& o, RenderStats& stats, const std::string& warning) {
 // 1.2-2.5x where mirrors and glossy surfaces make most records in the final pass, whose tiles
 // cannot share them (perf/results/determinism.md): above the 10% that would make it the default.
 bool deterministic_mode(const Options& o) { return o.deterministic && !o.free; }
+
+// ICRENDER_RENDER_ALONE set to anything but "" or "0": the render waits for the image module.
+bool render_alone() {
+  const char* alone = std::getenv("ICRENDER_RENDER_ALONE");
+  return alone && *alone && std::string_view(alone) != "0";
+}
 
 // --threads when given. Otherwise every core TBB may use (its default concurrency, which follows
 // the process's affinity mask), shared among the ranks mpirun started on this machine; and 1 for
@@ -237,15 +243,19 @@ int run_render(const Options& o, Cluster& cluster) {
   Renderer& renderer = *renderer_slot;
   if (cluster.root() && renderer.lights().empty()) warn(o, stats, "the scene has no light; the image will be black");
 
-  // A render of as many threads as cores would share them with the module's load (measured:
-  // render_s 0.67 s instead of 0.50 on Cornell at 2 threads): let the load finish first. It has
-  // overlapped the scene loading; with a core to spare it overlaps the render as well. Ranks of
-  // a distributed render always wait: ranks that share a machine share its cores (measured: 2
-  // ranks of 1 thread on 2 cores, Cornell's render_s 1.31 s against 1.19 for one process).
-  if (image_module && (thread_count(o, variant) >= int(std::thread::hardware_concurrency()) || cluster.size() > 1)) {
+  // The render starts while the image module still loads (0.35-0.45 s of one core in the dynamic
+  // loader): a user waits less that way (Cornell at 300x200 and 2 threads: wall 0.57 s against
+  // 0.42 s overlapped) though render_s then holds the load's share of the cores (0.17 s against
+  // 0.31). ICRENDER_RENDER_ALONE=1 waits for the module first, so that render_s and
+  // render_cpu_s are the render's alone: the perf/ scripts that compare render times set it.
+  // Ranks of a distributed render always wait: ranks that share a machine share its cores
+  // (measured: 2 ranks of 1 thread on 2 cores, Cornell's render_s 1.31 s against 1.19 for one
+  // process).
+  if (image_module && (render_alone() || cluster.size() > 1)) {
     const auto t_wait = Clock::now();
     image_module->finish();
     stats.module_wait_s = seconds_since(t_wait);
+    stats.render_alone = true;
   }
   RayLog ray_log;
   if (!o.record_rays.empty()) renderer.set_ray_log(&ray_log);

@@ -14,6 +14,7 @@ void add_frame(RenderStats& run, const RenderStats& frame) {
   RenderStats merged = frame;
   merged.load_s = run.load_s;
   merged.module_wait_s = run.module_wait_s;
+  merged.render_alone = run.render_alone;
   merged.write_s = run.write_s;
   merged.warnings = run.warnings;
   merged.render_s = run.render_s + frame.render_s;
@@ -48,7 +49,7 @@ nlohmann::json stats_to_json(const RenderStats& s) {
   j["render_s"] = s.render_s;
   j["phases"] = {{"load_s", s.load_s}, {"accel_s", s.accel_s}, {"overture_s", s.overture_s},
                  {"render_s", s.render_s}, {"render_cpu_s", s.render_cpu_s}, {"write_s", s.write_s},
-                 {"module_wait_s", s.module_wait_s}};
+                 {"module_wait_s", s.module_wait_s}, {"render_alone", s.render_alone}};
   j["rays"] = {{"primary", r[int(RayKind::primary)]}, {"shadow", r[int(RayKind::shadow)]},
                {"hemisphere", r[int(RayKind::hemisphere)]}, {"path", r[int(RayKind::path)]}, {"total", total_rays}};
   j["scene"] = {{"triangles", s.triangles}, {"materials", s.materials}, {"lights", s.lights},

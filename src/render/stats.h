@@ -17,7 +17,8 @@ namespace icr {
 
 struct RenderStats {
   double load_s = 0, accel_s = 0, overture_s = 0, render_s = 0, write_s = 0;
-  double module_wait_s = 0;    // waiting for the image module's load before a render of all cores
+  double module_wait_s = 0;    // waiting for the image module's load before the render
+  bool render_alone = false;   // the render began after the module's load (render_command.cpp)
   double render_cpu_s = 0;     // process CPU seconds during render_s: render_cpu_s / render_s = cores kept busy
   ThreadStats totals;          // summed over threads
   CacheStats cache;
