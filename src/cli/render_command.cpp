@@ -244,9 +244,9 @@ int run_render(const Options& o, Cluster& cluster) {
   if (cluster.root() && renderer.lights().empty()) warn(o, stats, "the scene has no light; the image will be black");
 
   // The render starts while the image module still loads (0.35-0.45 s of one core in the dynamic
-  // loader): a user waits less that way (Cornell at 300x200 and 2 threads: wall 0.57 s against
-  // 0.42 s overlapped) though render_s then holds the load's share of the cores (0.17 s against
-  // 0.31). ICRENDER_RENDER_ALONE=1 waits for the module first, so that render_s and
+  // loader): a user waits less that way (Cornell at 300x200 and 2 threads: 0.42 s wall, against
+  // 0.57 s when the render waited), though render_s then holds the load's share of the cores
+  // (0.31 s, against 0.17 s alone). ICRENDER_RENDER_ALONE=1 waits for the module first, so that render_s and
   // render_cpu_s are the render's alone: the perf/ scripts that compare render times set it.
   // Ranks of a distributed render always wait: ranks that share a machine share its cores
   // (measured: 2 ranks of 1 thread on 2 cores, Cornell's render_s 1.31 s against 1.19 for one
