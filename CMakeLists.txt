@@ -54,7 +54,6 @@ if(ICRENDER_JEMALLOC)
   pkg_check_modules(JEMALLOC REQUIRED IMPORTED_TARGET jemalloc)
   target_sources(icr_malloc INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/malloc_conf.cpp)
   target_link_libraries(icr_malloc INTERFACE PkgConfig::JEMALLOC)
-  target_compile_definitions(icr_malloc INTERFACE ICRENDER_JEMALLOC=1)
 endif()
 
 # One static library per part, stacked one way (each depends only on parts listed before it):
