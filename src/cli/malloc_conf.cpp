@@ -3,8 +3,8 @@
  * icrender-lockstep, icrender-raylimit) when they link jemalloc (ICRENDER_JEMALLOC).
  *   thp:always          every heap mapping asks for transparent huge pages (MADV_HUGEPAGE). The
  *                       kernels we run on give huge pages only where asked (THP "madvise"), and
- *                       each fresh 4 KiB page costs a fault (~12 us here): parsing a 331k-triangle
- *                       OBJ touched ~50k of them, a third of its load time.
+ *                       each fresh 4 KiB page costs a fault (~12 us here): loading a 331k-triangle
+ *                       OBJ made ~44k of them, and takes half the time without.
  *   metadata_thp:auto   jemalloc's own metadata too, once it is large.
  * MALLOC_CONF in the environment is read after these and overrides them.
  */

@@ -96,9 +96,7 @@ bool render_alone() {
 int thread_count(const Options& o, CacheVariant variant) {
   if (o.threads) return *o.threads;
   if (variant == CacheVariant::tra) return 1;
-  int ranks_here = 1;
-  if (const char* local = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE")) ranks_here = std::max(1, std::atoi(local));
-  return std::max(1, tbb::info::default_concurrency() / ranks_here);
+  return std::max(1, tbb::info::default_concurrency() / processes_on_this_machine());
 }
 
 RenderOptions render_options(const Options& o, CacheVariant variant, Cluster& cluster) {
@@ -246,8 +244,9 @@ int run_render(const Options& o, Cluster& cluster) {
   // The render starts while the image module still loads (0.35-0.45 s of one core in the dynamic
   // loader): a user waits less that way (Cornell at 300x200 and 2 threads: 0.42 s wall, against
   // 0.57 s when the render waited), though render_s then holds the load's share of the cores
-  // (0.31 s, against 0.17 s alone). ICRENDER_RENDER_ALONE=1 waits for the module first, so that render_s and
-  // render_cpu_s are the render's alone: the perf/ scripts that compare render times set it.
+  // (0.31 s, against 0.17 s alone). ICRENDER_RENDER_ALONE=1 waits for the module first, so that
+  // render_s and render_cpu_s are the render's alone: the perf/ scripts that compare render times
+  // set it.
   // Ranks of a distributed render always wait: ranks that share a machine share its cores
   // (measured: 2 ranks of 1 thread on 2 cores, Cornell's render_s 1.31 s against 1.19 for one
   // process).

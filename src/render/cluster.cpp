@@ -53,6 +53,11 @@ int launched_processes() {
 
 }  // namespace
 
+int processes_on_this_machine() {
+  const char* local = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE");
+  return local ? std::max(1, std::atoi(local)) : 1;
+}
+
 std::unique_ptr<Cluster> make_local_cluster() { return std::make_unique<LocalCluster>(); }
 
 std::unique_ptr<Cluster> join_cluster() {

@@ -61,6 +61,10 @@ class Cluster {
   [[noreturn]] virtual void abort(int code) = 0;
 };
 
+// The processes mpirun started on this machine (OMPI_COMM_WORLD_LOCAL_SIZE), this one among
+// them; 1 when no launcher says.
+int processes_on_this_machine();
+
 // Rank 0 of 1: every collective is a no-op.
 std::unique_ptr<Cluster> make_local_cluster();
 
