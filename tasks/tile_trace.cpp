@@ -34,6 +34,14 @@ void sample_2d(int i, int n, uint32_t scramble, Rng& rng, bool progressive, floa
   }
 }
 
+// The emitter choice of light sample i of n in a pixel, spread over [0, 1) as sample_2d spreads
+// the point on the emitter. With the choice random, a pixel's few samples often fell unevenly
+// on lights of similar share (the Conference room's six): at defaults that was a third of its
+// RMSE (perf/results/quality.md).
+float pick_1d(int i, int n, uint32_t scramble, Rng& rng, bool progressive) {
+  return progressive ? progressive_1d(uint32_t(i), scramble) : stratified_1d(i, n, scramble, rng.uniform());
+}
+
 // What a camera sample's lookups may answer from under the settings' LookupMode: the tile's
 // candidate set and the pixel's last answer (cached_indirect.h).
 CameraLookups camera_lookups(const RenderSettings& s, CandidateSet& nearby, PixelIrradiance& pixel) {
@@ -50,7 +58,10 @@ Vec3 shade_camera_sample(const PassContext& pass, int px, int py, int sample, Ca
   const int spp = s.samples_per_pixel();
   const bool progressive = s.noise_threshold > 0;
   float jx, jy;
-  sample_2d(sample, spp, pixel_key, rng, progressive, jx, jy);
+  // The pixel's sequences (jitter, light point, light choice) are scrambled by the seed too: the
+  // progressive ones draw nothing from rng, and without it every --seed gave the same image.
+  const uint32_t scramble = hash_combine(pixel_key, s.seed);
+  sample_2d(sample, spp, scramble, rng, progressive, jx, jy);
   const Vec3 dir = ctx.camera.direction(float(px) + jx, float(py) + jy);
   const int light_samples = s.light_samples;
   const int strata = spp * light_samples;
@@ -61,8 +72,8 @@ Vec3 shade_camera_sample(const PassContext& pass, int px, int py, int sample, Ca
     Vec3 e(0);
     for (int l = 0; l < light_samples; ++l) {
       LightSample ls{};
-      sample_2d(sample * light_samples + l, strata, pixel_key ^ 0x9e3779b9u, rng, progressive, ls.u, ls.v);
-      ls.pick = rng.uniform();
+      sample_2d(sample * light_samples + l, strata, scramble ^ 0x9e3779b9u, rng, progressive, ls.u, ls.v);
+      ls.pick = pick_1d(sample * light_samples + l, strata, scramble ^ 0x85ebca6bu, rng, progressive);
       e += ctx.lights.irradiance(sp.p, sp.ns, sp.ng, ls, stats.rays, sky);
     }
     e *= 1.0f / float(light_samples);

@@ -62,6 +62,46 @@ TEST(ProgressiveSequence, EveryPrefixCoversTheSquareEvenly) {
   }
 }
 
+TEST(ProgressiveSequence, EveryPowerOfTwoPrefixIsANet) {
+  // The first 2^k points have one point in each cell of every 2^a x 2^(k-a) grid; the first 2^k
+  // of the 1D sequence (the light choice) one in each of 2^k strata.
+  for (uint32_t scramble : {0u, 7u, 123456u}) {
+    for (int k = 0; k <= 8; ++k) {
+      const int n = 1 << k;
+      for (int a = 0; a <= k; ++a) {
+        const int columns = 1 << a, rows = n / columns;
+        std::vector<int> cells(size_t(n), 0);
+        for (int i = 0; i < n; ++i) {
+          float u, v;
+          progressive_2d(uint32_t(i), scramble, u, v);
+          ++cells[size_t(int(v * float(rows)) * columns + int(u * float(columns)))];
+        }
+        for (int c : cells) ASSERT_EQ(c, 1) << "scramble " << scramble << ", " << columns << "x" << rows;
+      }
+      std::vector<int> strata(size_t(n), 0);
+      for (int i = 0; i < n; ++i) {
+        const float x = progressive_1d(uint32_t(i), scramble);
+        ASSERT_GE(x, 0.0f);
+        ASSERT_LT(x, 1.0f);
+        ++strata[size_t(x * float(n))];
+      }
+      for (int c : strata) ASSERT_EQ(c, 1) << "scramble " << scramble << ", 1D, " << n << " points";
+    }
+  }
+}
+
+TEST(ProgressiveSequence, ScramblesGiveIndependentPoints) {
+  // Point 0 of many pixels' sequences is uniform over the square (an unbiased estimate needs
+  // every sample uniform): each of 16 cells gets 1/16 of 4096 pixels, within 5 sigma.
+  std::vector<int> cells(16, 0);
+  for (uint32_t pixel = 0; pixel < 4096; ++pixel) {
+    float u, v;
+    progressive_2d(3, pixel, u, v);
+    ++cells[size_t(int(v * 4) * 4 + int(u * 4))];
+  }
+  for (int c : cells) EXPECT_NEAR(c, 256, 5 * std::sqrt(256.0 * 15 / 16));
+}
+
 struct AdaptiveRender {
   Film film;
   SampleCounts samples;

@@ -296,5 +296,20 @@ TEST(Stratum2d, ScrambleVariesTheOrder) {
   EXPECT_LT(same_as_neighbour, 48);  // 1 in 16 expected (16 of 255) for independent orders
 }
 
+TEST(Stratified1d, NConsecutiveSamplesTakeEveryStratumOnce) {
+  for (uint32_t scramble : {0u, 99u, 31337u})
+    for (int n : {1, 2, 6, 9, 36}) {
+      std::vector<int> strata(size_t(n), 0);
+      for (int i = 0; i < n; ++i) {
+        const float x = stratified_1d(i, n, scramble, 0.5f);
+        ASSERT_GE(x, 0.0f);
+        ASSERT_LT(x, 1.0f);
+        ++strata[size_t(x * float(n))];
+      }
+      for (int count : strata) EXPECT_EQ(count, 1) << "scramble " << scramble << ", n " << n;
+    }
+  EXPECT_LT(stratified_1d(0, 4, 5u, 0.9999999f), 1.0f);  // a jitter just under 1 stays in [0, 1)
+}
+
 }  // namespace
 }  // namespace icr

@@ -50,16 +50,57 @@ void stratum_2d(int i, int n, uint32_t scramble, int& sx, int& sy) {
   sy = int((uint32_t(row) + shift_y) % uint32_t(n));
 }
 
+namespace {
+
+uint32_t reverse_bits(uint32_t x) {
+  x = ((x >> 1) & 0x55555555u) | ((x & 0x55555555u) << 1);
+  x = ((x >> 2) & 0x33333333u) | ((x & 0x33333333u) << 2);
+  x = ((x >> 4) & 0x0f0f0f0fu) | ((x & 0x0f0f0f0fu) << 4);
+  x = ((x >> 8) & 0x00ff00ffu) | ((x & 0x00ff00ffu) << 8);
+  return (x >> 16) | (x << 16);
+}
+
+// A hashed permutation of 32-bit words in which each bit depends only on the bits below it
+// (Laine & Karras 2011, the constants of Burley 2020); on bit-reversed words, an Owen scramble.
+uint32_t owen_scramble(uint32_t x, uint32_t seed) {
+  x = reverse_bits(x);
+  x += seed;
+  x ^= x * 0x6c50b47cu;
+  x ^= x * 0xb82f1e52u;
+  x ^= x * 0xc7afe638u;
+  x ^= x * 0x8d22f6e6u;
+  return reverse_bits(x);
+}
+
+// Sobol's second dimension (the first is reverse_bits(i)) as a 32-bit binary fraction.
+uint32_t sobol_second(uint32_t i) {
+  uint32_t result = 0;
+  for (uint32_t v = 1u << 31; i != 0; i >>= 1, v ^= v >> 1)
+    if (i & 1u) result ^= v;
+  return result;
+}
+
+float unit_float(uint32_t fraction) { return std::min(float(fraction >> 8) * 0x1p-24f, 0x1.fffffep-1f); }
+
+}  // namespace
+
 void progressive_2d(uint32_t i, uint32_t scramble, float& u, float& v) {
-  // R2: the generalised golden ratio's reciprocal powers (Roberts 2018), in 32-bit fixed point so
-  // that point i is exact for any i; the rotation (Cranley-Patterson) decorrelates pixels.
-  constexpr uint32_t kA1 = 3242174889u;  // 2^32 / 1.32471795724474602596
-  constexpr uint32_t kA2 = 2447445413u;  // 2^32 / 1.32471795724474602596^2
-  const uint32_t x = hash_u32(scramble) + i * kA1;
-  const uint32_t y = hash_u32(scramble ^ 0x68bc21ebu) + i * kA2;
-  constexpr float kScale = 1.0f / 4294967296.0f;
-  u = std::min(float(x >> 8) * (kScale * 256.0f), 0x1.fffffep-1f);
-  v = std::min(float(y >> 8) * (kScale * 256.0f), 0x1.fffffep-1f);
+  // The index is shuffled within aligned blocks of every power of 2 (an Owen scramble of its
+  // reversed bits), so a prefix of 2^k points is still one such block of Sobol points; two
+  // sequences of one pixel (its jitter, its light points) so pair up at random.
+  const uint32_t seed = hash_u32(scramble);
+  const uint32_t index = owen_scramble(i, seed);
+  u = unit_float(owen_scramble(reverse_bits(index), hash_u32(seed ^ 0x68bc21ebu)));
+  v = unit_float(owen_scramble(sobol_second(index), hash_u32(seed ^ 0x02e5be93u)));
+}
+
+float progressive_1d(uint32_t i, uint32_t scramble) {
+  return unit_float(owen_scramble(reverse_bits(i), hash_u32(scramble ^ 0x27d4eb2fu)));
+}
+
+float stratified_1d(int i, int n, uint32_t scramble, float jitter) {
+  const uint32_t stratum = (uint32_t(i) + hash_u32(scramble ^ 0x27d4eb2fu)) % uint32_t(n);
+  return std::min((float(stratum) + jitter) / float(n), 0x1.fffffep-1f);
 }
 
 }  // namespace icr

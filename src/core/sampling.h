@@ -25,9 +25,20 @@ Vec3 uniform_cone_from_height(float u, float v, float one_minus_cos_max);
 // neighbouring pixels do not share stratum order.
 void stratum_2d(int i, int n, uint32_t scramble, int& sx, int& sy);
 
-// Point i of a progressive 2D sequence in [0, 1)^2 (Roberts' R2, rotated per `scramble`): every
-// prefix is spread evenly over the square, so a pixel may stop after any number of samples
-// (adaptive sampling), where stratum_2d's strata are even only once all n*n are taken.
+// Point i of a progressive 2D sequence in [0, 1)^2: Sobol's first two dimensions, Owen-scrambled
+// per `scramble` (Burley 2020). Every prefix of 2^k points is a (0,k,2)-net: one point in each
+// cell of every 2^a x 2^(k-a) grid, rows and columns alike. So a pixel may stop after any round
+// (adaptive sampling), where stratum_2d's strata are even only once all n*n are taken. Roberts'
+// R2, used before, left gaps of 3/64 in its second coordinate at 64 points (0.5698 is close to
+// 4/7): a pixel under a horizontal edge, such as a light's, was off by a sample in 64.
 void progressive_2d(uint32_t i, uint32_t scramble, float& u, float& v);
+
+// Point i of a progressive 1D sequence in [0, 1) (van der Corput's, Owen-scrambled per
+// `scramble`): every prefix of 2^k points takes each of 2^k equal strata once.
+float progressive_1d(uint32_t i, uint32_t scramble);
+
+// A jittered sample in stratum i of n strata of [0, 1) (jitter in [0, 1)), the strata visited in
+// an order rotated per `scramble`: n consecutive i cover every stratum once.
+float stratified_1d(int i, int n, uint32_t scramble, float jitter);
 
 }  // namespace icr
