@@ -15,23 +15,18 @@
 namespace icr {
 namespace {
 
-// A 2D sample for stratum i of n (stratified when n is a perfect square, else random); with
-// adaptive sampling, point i of the progressive sequence instead (any prefix is even).
+// A 2D sample for stratum i of n: jittered in an n-strata grid when n is a perfect square, else
+// (and with adaptive sampling, where any prefix must be even) point i of the progressive sequence.
 void sample_2d(int i, int n, uint32_t scramble, Rng& rng, bool progressive, float& u, float& v) {
-  if (progressive) {
+  const int side = int(std::lround(std::sqrt(double(n))));
+  if (progressive || side * side != n || side == 1) {
     progressive_2d(uint32_t(i), scramble, u, v);
     return;
   }
-  const int side = int(std::lround(std::sqrt(double(n))));
-  if (side * side == n && side > 1) {
-    int sx, sy;
-    stratum_2d(i, side, scramble, sx, sy);
-    u = (float(sx) + rng.uniform()) / float(side);
-    v = (float(sy) + rng.uniform()) / float(side);
-  } else {
-    u = rng.uniform();
-    v = rng.uniform();
-  }
+  int sx, sy;
+  stratum_2d(i, side, scramble, sx, sy);
+  u = (float(sx) + rng.uniform()) / float(side);
+  v = (float(sy) + rng.uniform()) / float(side);
 }
 
 // The emitter choice of light sample i of n in a pixel, spread over [0, 1) as sample_2d spreads
