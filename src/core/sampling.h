@@ -1,6 +1,7 @@
 /*
  * sampling.h: stratified and cosine-weighted hemisphere sampling, uniform triangle and cone
- * sampling. Pure functions over unit-square samples.
+ * sampling, and the sample sequences of a pixel (stratified, progressive). Pure functions over
+ * unit-square samples.
  */
 #pragma once
 #include <cstdint>
