@@ -74,7 +74,12 @@ Vec3 shade_camera_sample(const PassContext& pass, int px, int py, int sample, Ca
     e *= 1.0f / float(light_samples);
     if (s.bounces > 0) {
       if (s.gi == GiMode::ic) e += cached_indirect(pass, sp, 0, stats, chain_length, &lookups);
-      else if (s.gi == GiMode::path) e += path_indirect_irradiance(ctx, sp, s.bounces, rng, stats.rays);
+      else if (s.gi == GiMode::path) {
+        // The first bounce's direction spread over the pixel's samples like its jitter.
+        UnitSquareSample first{};
+        sample_2d(sample, spp, scramble ^ 0x3c6ef372u, rng, progressive, first.u, first.v);
+        e += path_indirect_irradiance(ctx, sp, s.bounces, first, rng, stats.rays);
+      }
     }
     return e;
   };

@@ -7,14 +7,15 @@
 
 namespace icr {
 
-Vec3 path_indirect_irradiance(const ShadingContext& ctx, const SurfacePoint& start, int bounces, Rng& rng,
-                              RayCounts& counts) {
+Vec3 path_indirect_irradiance(const ShadingContext& ctx, const SurfacePoint& start, int bounces, UnitSquareSample first,
+                              Rng& rng, RayCounts& counts) {
   // E = pi * L(w) under cosine sampling; L at each vertex = kd / pi * (E_direct + E_indirect).
   Vec3 throughput(kPi);  // pi from the cosine pdf of the first direction
   Vec3 result(0);
   SurfacePoint sp = start;
   for (int bounce = 0; bounce < bounces; ++bounce) {
-    const Vec3 dir = Frame(sp.ns).to_world(cosine_hemisphere(rng.uniform(), rng.uniform()));
+    const UnitSquareSample uv = bounce == 0 ? first : UnitSquareSample{rng.uniform(), rng.uniform()};
+    const Vec3 dir = Frame(sp.ns).to_world(cosine_hemisphere(uv.u, uv.v));
     if (dot(dir, sp.ng) <= 0) break;
     Hit hit;
     if (!ctx.accel.intersect(ctx.accel.offset_origin(sp.p, sp.ng, dir), dir, 1e30f, hit, RayKind::path, counts)) {

@@ -13,8 +13,13 @@
 
 namespace icr {
 
-// One-sample estimate of the indirect irradiance at `sp` with `bounces` diffuse bounces.
-Vec3 path_indirect_irradiance(const ShadingContext& ctx, const SurfacePoint& sp, int bounces, Rng& rng,
-                              RayCounts& counts);
+// One-sample estimate of the indirect irradiance at `sp` with `bounces` diffuse bounces. The
+// first direction comes from the unit-square sample `first` (a pixel spreads it over its
+// samples: tasks/tile_trace.cpp), the rest from rng.
+struct UnitSquareSample {
+  float u, v;
+};
+Vec3 path_indirect_irradiance(const ShadingContext& ctx, const SurfacePoint& sp, int bounces, UnitSquareSample first,
+                              Rng& rng, RayCounts& counts);
 
 }  // namespace icr
