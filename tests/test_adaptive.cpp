@@ -1,8 +1,9 @@
 /*
  * test_adaptive.cpp: adaptive pixel sampling (--noise-threshold): the pixel estimate's
- * standard error and stopping rule, the progressive sample sequence, and renders in which a
- * flat region stops early, edges take more samples and the image mean stays within 0.5% of
- * the fixed-spp image.
+ * standard error and stopping rule, the progressive sample sequences (nets at every power of 2,
+ * uniform per pixel), and renders in which a flat region stops early, edges take more samples
+ * and the image mean stays within 0.5% of the fixed-spp image, and in which --seed changes the
+ * samples.
  */
 #include <cmath>
 
@@ -91,7 +92,7 @@ TEST(ProgressiveSequence, EveryPowerOfTwoPrefixIsANet) {
 }
 
 TEST(ProgressiveSequence, ScramblesGiveIndependentPoints) {
-  // Point 0 of many pixels' sequences is uniform over the square (an unbiased estimate needs
+  // Point 3 of many pixels' sequences is uniform over the square (an unbiased estimate needs
   // every sample uniform): each of 16 cells gets 1/16 of 4096 pixels, within 5 sigma.
   std::vector<int> cells(16, 0);
   for (uint32_t pixel = 0; pixel < 4096; ++pixel) {
@@ -108,20 +109,43 @@ struct AdaptiveRender {
   RenderStats stats;
 };
 
-AdaptiveRender render_cornell(float noise_threshold) {
+AdaptiveRender render_cornell(float noise_threshold, uint32_t seed = 0, bool deterministic = false,
+                              GiMode gi = GiMode::ic) {
   SceneDesc desc = load_desc(source_dir() / "scenes" / "cornell.json");
   desc.camera.width = 96;
   desc.camera.height = 64;
   desc.render.spp = 64;
   desc.render.noise_threshold = noise_threshold;
+  desc.render.seed = seed;
+  desc.render.gi = gi;
   const Scene scene = load_scene(desc);
   RenderOptions options;
   options.threads = 2;
+  options.deterministic = deterministic;
   Renderer renderer(scene, desc, options);
   AdaptiveRender out;
   out.film = renderer.render_frame(out.stats);
   out.samples = renderer.samples_taken();
   return out;
+}
+
+TEST(AdaptiveRender, TheSeedScramblesThePixelsSequences) {
+  // Direct light only, deterministic: the same seed gives the same pixels, and another seed
+  // other samples wherever the light reaches (about half the image). The progressive sequences
+  // (jitter, point on the light, emitter choice) once ignored the seed: with the emitter choice
+  // stratified too, no pixel would have changed.
+  const AdaptiveRender a = render_cornell(0.05f, 0, true, GiMode::none);
+  const AdaptiveRender again = render_cornell(0.05f, 0, true, GiMode::none);
+  const AdaptiveRender other = render_cornell(0.05f, 1, true, GiMode::none);
+  ASSERT_EQ(a.film.pixels.size(), other.film.pixels.size());
+  const auto same = [](Vec3 p, Vec3 q) { return p.x == q.x && p.y == q.y && p.z == q.z; };
+  size_t same_as_again = 0, changed_by_seed = 0;
+  for (size_t k = 0; k < a.film.pixels.size(); ++k) {
+    same_as_again += same(a.film.pixels[k], again.film.pixels[k]);
+    changed_by_seed += !same(a.film.pixels[k], other.film.pixels[k]);
+  }
+  EXPECT_EQ(same_as_again, a.film.pixels.size());
+  EXPECT_GT(changed_by_seed, a.film.pixels.size() / 4);
 }
 
 TEST(AdaptiveRender, FlatRegionsStopEarlyEdgesTakeMoreAndTheMeanHolds) {
