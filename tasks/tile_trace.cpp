@@ -18,21 +18,23 @@ namespace {
 // A 2D sample for stratum i of n: jittered in an n-strata grid when n is a perfect square, else
 // (and with adaptive sampling, where any prefix must be even) point i of the progressive sequence.
 void sample_2d(int i, int n, uint32_t scramble, Rng& rng, bool progressive, float& u, float& v) {
-  const int side = int(std::lround(std::sqrt(double(n))));
-  if (progressive || side * side != n || side == 1) {
-    progressive_2d(uint32_t(i), scramble, u, v);
-    return;
+  if (!progressive) {
+    const int side = int(std::lround(std::sqrt(double(n))));
+    if (side > 1 && side * side == n) {
+      int sx, sy;
+      stratum_2d(i, side, scramble, sx, sy);
+      u = (float(sx) + rng.uniform()) / float(side);
+      v = (float(sy) + rng.uniform()) / float(side);
+      return;
+    }
   }
-  int sx, sy;
-  stratum_2d(i, side, scramble, sx, sy);
-  u = (float(sx) + rng.uniform()) / float(side);
-  v = (float(sy) + rng.uniform()) / float(side);
+  progressive_2d(uint32_t(i), scramble, u, v);
 }
 
 // The emitter choice of light sample i of n in a pixel, spread over [0, 1) as sample_2d spreads
 // the point on the emitter. With the choice random, a pixel's few samples often fell unevenly
-// on lights of similar share (the Conference room's six): at defaults that was a third of its
-// RMSE (perf/results/quality.md).
+// on lights of similar share (the Conference room's six): at defaults, 300x200, its RMSE was
+// 0.0113 with the choice random and 0.0075 with it spread.
 float pick_1d(int i, int n, uint32_t scramble, Rng& rng, bool progressive) {
   return progressive ? progressive_1d(uint32_t(i), scramble) : stratified_1d(i, n, scramble, rng.uniform());
 }
@@ -54,7 +56,7 @@ Vec3 shade_camera_sample(const PassContext& pass, int px, int py, int sample, Ca
   const bool progressive = s.noise_threshold > 0;
   float jx, jy;
   // The pixel's sequences (jitter, light point, light choice) are scrambled by the seed too: the
-  // progressive ones draw nothing from rng, and without it every --seed gave the same image.
+  // progressive ones draw nothing from rng, and without it they were the same for every --seed.
   const uint32_t scramble = hash_combine(pixel_key, s.seed);
   sample_2d(sample, spp, scramble, rng, progressive, jx, jy);
   const Vec3 dir = ctx.camera.direction(float(px) + jx, float(py) + jy);
