@@ -53,31 +53,49 @@ void stratum_2d(int i, int n, uint32_t scramble, int& sx, int& sy) {
 namespace {
 
 uint32_t reverse_bits(uint32_t x) {
+  x = __builtin_bswap32(x);  // the bytes' order, then the bits within each byte
   x = ((x >> 1) & 0x55555555u) | ((x & 0x55555555u) << 1);
   x = ((x >> 2) & 0x33333333u) | ((x & 0x33333333u) << 2);
-  x = ((x >> 4) & 0x0f0f0f0fu) | ((x & 0x0f0f0f0fu) << 4);
-  x = ((x >> 8) & 0x00ff00ffu) | ((x & 0x00ff00ffu) << 8);
-  return (x >> 16) | (x << 16);
+  return ((x >> 4) & 0x0f0f0f0fu) | ((x & 0x0f0f0f0fu) << 4);
 }
 
 // A hashed permutation of 32-bit words in which each bit depends only on the bits below it
-// (Laine & Karras 2011, the constants of Burley 2020); on bit-reversed words, an Owen scramble.
-uint32_t owen_scramble(uint32_t x, uint32_t seed) {
-  x = reverse_bits(x);
+// (Laine & Karras 2011, the constants of Burley 2020). On bit-reversed words it is an Owen
+// scramble; the sequences below stay in the reversed domain between steps, since every
+// reversal there would be undone by the next.
+uint32_t laine_karras(uint32_t x, uint32_t seed) {
   x += seed;
   x ^= x * 0x6c50b47cu;
   x ^= x * 0xb82f1e52u;
   x ^= x * 0xc7afe638u;
   x ^= x * 0x8d22f6e6u;
-  return reverse_bits(x);
+  return x;
 }
 
-// Sobol's second dimension (the first is reverse_bits(i)) as a 32-bit binary fraction.
-uint32_t sobol_second(uint32_t i) {
-  uint32_t result = 0;
-  for (uint32_t v = 1u << 31; i != 0; i >>= 1, v ^= v >> 1)
-    if (i & 1u) result ^= v;
-  return result;
+// Sobol's second dimension of index reverse_bits(r), itself bit-reversed: its generator's
+// columns, reversed, are w_0 = 1, w_(b+1) = w_b ^ (w_b << 1), and index bit b is bit 31 - b of
+// r. One table per byte of r: four lookups, where a loop over the index's 32 bits (a scrambled
+// index has them all) took a fifth of the camera samples' own time on the Cornell box.
+struct ReversedSobolTables {
+  uint32_t byte[4][256];
+  constexpr ReversedSobolTables() : byte() {
+    uint32_t column[32] = {};  // column[p]: for bit p of r, that is index bit 31 - p
+    uint32_t w = 1;
+    for (int b = 0; b < 32; ++b, w ^= w << 1) column[31 - b] = w;
+    for (int m = 0; m < 4; ++m)
+      for (uint32_t value = 0; value < 256; ++value) {
+        uint32_t x = 0;
+        for (int t = 0; t < 8; ++t)
+          if (value & (1u << t)) x ^= column[8 * m + t];
+        byte[m][value] = x;
+      }
+  }
+};
+constexpr ReversedSobolTables kReversedSobol;
+
+uint32_t reversed_sobol_second(uint32_t r) {
+  return kReversedSobol.byte[0][r & 0xffu] ^ kReversedSobol.byte[1][(r >> 8) & 0xffu] ^
+         kReversedSobol.byte[2][(r >> 16) & 0xffu] ^ kReversedSobol.byte[3][r >> 24];
 }
 
 float unit_float(uint32_t fraction) { return std::min(float(fraction >> 8) * 0x1p-24f, 0x1.fffffep-1f); }
@@ -87,15 +105,17 @@ float unit_float(uint32_t fraction) { return std::min(float(fraction >> 8) * 0x1
 void progressive_2d(uint32_t i, uint32_t scramble, float& u, float& v) {
   // The index is shuffled within aligned blocks of every power of 2 (an Owen scramble of its
   // reversed bits), so a prefix of 2^k points is still one such block of Sobol points; two
-  // sequences of one pixel (its jitter, its light points) so pair up at random.
+  // sequences of one pixel (its jitter, its light points) so pair up at random. The first
+  // dimension is the index reversed, which its Owen scramble reverses back.
   const uint32_t seed = hash_u32(scramble);
-  const uint32_t index = owen_scramble(i, seed);
-  u = unit_float(owen_scramble(reverse_bits(index), hash_u32(seed ^ 0x68bc21ebu)));
-  v = unit_float(owen_scramble(sobol_second(index), hash_u32(seed ^ 0x02e5be93u)));
+  const uint32_t reversed_index = laine_karras(reverse_bits(i), seed);
+  const uint32_t index = reverse_bits(reversed_index);
+  u = unit_float(reverse_bits(laine_karras(index, hash_u32(seed ^ 0x68bc21ebu))));
+  v = unit_float(reverse_bits(laine_karras(reversed_sobol_second(reversed_index), hash_u32(seed ^ 0x02e5be93u))));
 }
 
 float progressive_1d(uint32_t i, uint32_t scramble) {
-  return unit_float(owen_scramble(reverse_bits(i), hash_u32(scramble ^ 0x27d4eb2fu)));
+  return unit_float(reverse_bits(laine_karras(i, hash_u32(scramble ^ 0x27d4eb2fu))));
 }
 
 float stratified_1d(int i, int n, uint32_t scramble, float jitter) {
