@@ -32,16 +32,24 @@ SpecularEvent specular_event(const Material& m, const SurfacePoint& sp, const Hi
 
 Vec3 camera_path_radiance(const ShadingContext& ctx, Vec3 origin, Vec3 dir, const DiffuseIrradiance& diffuse_irradiance,
                           uint32_t events_key, RayCounts& counts) {
+  RayQuery cast{origin, dir, 1e30f, false, Hit{}};
+  cast.found = ctx.accel.intersect(origin, dir, cast.tfar, cast.hit, RayKind::primary, counts);
+  return camera_path_radiance(ctx, cast, diffuse_irradiance, events_key, counts);
+}
+
+Vec3 camera_path_radiance(const ShadingContext& ctx, const RayQuery& cast, const DiffuseIrradiance& diffuse_irradiance,
+                          uint32_t events_key, RayCounts& counts) {
   // The events' own stream: a --gi none render of the same seed takes the same chains as
   // --gi ic or path (whose indirect estimates draw from `rng`), so that their difference is the
   // indirect part alone (perf/ic_vs_path).
   Rng events_rng(events_key, 0x5bec, 0xc4a1);
   Vec3 radiance(0), throughput(1);
   float travelled = 0;
+  Vec3 dir = cast.dir;
+  Hit hit = cast.hit;
+  bool found = cast.found;
   for (int events = 0;; ++events) {
-    Hit hit;
-    if (!ctx.accel.intersect(origin, dir, 1e30f, hit, RayKind::primary, counts))
-      return radiance + throughput * (events == 0 ? ctx.lights.sky() : ctx.lights.escaped(dir));
+    if (!found) return radiance + throughput * (events == 0 ? ctx.lights.sky() : ctx.lights.escaped(dir));
     travelled += hit.t;
     const SurfacePoint sp = make_surface(ctx.scene, hit, dir);
     radiance += throughput * ctx.lights.emitted(hit.tri, -dir);
@@ -54,8 +62,9 @@ Vec3 camera_path_radiance(const ShadingContext& ctx, Vec3 origin, Vec3 dir, cons
     // it there) carries nothing: the surface would block it.
     if ((dot(event.wi, sp.ng) < 0) != event.transmitted || max_component(event.weight) <= 0) return radiance;
     throughput = throughput * event.weight;
-    origin = ctx.accel.offset_origin(sp.p, sp.ng, event.wi);
+    const Vec3 origin = ctx.accel.offset_origin(sp.p, sp.ng, event.wi);
     dir = event.wi;
+    found = ctx.accel.intersect(origin, dir, 1e30f, hit, RayKind::primary, counts);
   }
 }
 

@@ -42,5 +42,8 @@ class DiffuseIrradiance {
 // estimates' stream. Every ray of the chain is counted as a primary ray.
 Vec3 camera_path_radiance(const ShadingContext& ctx, Vec3 origin, Vec3 dir, const DiffuseIrradiance& diffuse_irradiance,
                           uint32_t events_key, RayCounts& counts);
+// The same, from a camera ray already cast (Accel::intersect_coherent), whose hit it starts at.
+Vec3 camera_path_radiance(const ShadingContext& ctx, const RayQuery& cast, const DiffuseIrradiance& diffuse_irradiance,
+                          uint32_t events_key, RayCounts& counts);
 
 }  // namespace icr

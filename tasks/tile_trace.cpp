@@ -46,20 +46,41 @@ CameraLookups camera_lookups(const RenderSettings& s, CandidateSet& nearby, Pixe
   return {&nearby, s.lookups == LookupMode::pixel ? &pixel : nullptr};
 }
 
-Vec3 shade_camera_sample(const PassContext& pass, int px, int py, int sample, CameraLookups lookups,
-                         ThreadStats& stats) {
+// A camera sample up to its camera ray: the ray, and the sample's random stream after the
+// jitter's draws, so that shading draws what it drew when each ray was cast as it was made.
+struct CameraSample {
+  uint32_t slot;  // the pixel's index in the caller's arrays
+  int px, py, sample;
+  Rng rng;
+  RayQuery ray;
+};
+
+// The scramble of every sequence of a pixel (jitter, light point, light choice, first bounce),
+// by the seed too: the progressive ones draw nothing from rng, and without the seed they were
+// the same for every --seed.
+uint32_t pixel_scramble(uint32_t pixel_key, const RenderSettings& s) { return hash_combine(pixel_key, s.seed); }
+
+uint32_t pixel_key_of(const Camera& camera, int px, int py) { return uint32_t(py) * uint32_t(camera.width()) + uint32_t(px); }
+
+CameraSample begin_camera_sample(const ShadingContext& ctx, uint32_t slot, int px, int py, int sample) {
+  const RenderSettings& s = ctx.settings;
+  const uint32_t pixel_key = pixel_key_of(ctx.camera, px, py);
+  CameraSample cs{slot, px, py, sample, Rng(pixel_key, uint32_t(sample), 0xca3e + s.seed * 0x9e3779b9u), RayQuery{}};
+  float jx, jy;
+  sample_2d(sample, s.samples_per_pixel(), pixel_scramble(pixel_key, s), cs.rng, s.noise_threshold > 0, jx, jy);
+  cs.ray.origin = ctx.camera.eye();
+  cs.ray.dir = ctx.camera.direction(float(px) + jx, float(py) + jy);
+  return cs;
+}
+
+Vec3 shade_camera_sample(const PassContext& pass, CameraSample& cs, CameraLookups lookups, ThreadStats& stats) {
   const ShadingContext& ctx = pass.shading;
   const RenderSettings& s = ctx.settings;
-  const uint32_t pixel_key = uint32_t(py) * uint32_t(ctx.camera.width()) + uint32_t(px);
-  Rng rng(pixel_key, uint32_t(sample), 0xca3e + s.seed * 0x9e3779b9u);
-  const int spp = s.samples_per_pixel();
+  const uint32_t pixel_key = pixel_key_of(ctx.camera, cs.px, cs.py);
+  const uint32_t scramble = pixel_scramble(pixel_key, s);
+  const int sample = cs.sample, spp = s.samples_per_pixel();
   const bool progressive = s.noise_threshold > 0;
-  float jx, jy;
-  // The pixel's sequences (jitter, light point, light choice) are scrambled by the seed too: the
-  // progressive ones draw nothing from rng, and without it they were the same for every --seed.
-  const uint32_t scramble = hash_combine(pixel_key, s.seed);
-  sample_2d(sample, spp, scramble, rng, progressive, jx, jy);
-  const Vec3 dir = ctx.camera.direction(float(px) + jx, float(py) + jy);
+  Rng& rng = cs.rng;
   const int light_samples = s.light_samples;
   const int strata = spp * light_samples;
   const bool indirect_follows = s.bounces > 0 && s.gi != GiMode::none;
@@ -86,8 +107,42 @@ Vec3 shade_camera_sample(const PassContext& pass, int px, int py, int sample, Ca
     return e;
   };
   const uint32_t events_key = hash_combine(hash_combine(pixel_key, uint32_t(sample)), s.seed);
-  return camera_path_radiance(ctx, ctx.camera.eye(), dir, diffuse_irradiance, events_key, stats.rays);
+  return camera_path_radiance(ctx, cs.ray, diffuse_irradiance, events_key, stats.rays);
 }
+
+// A tile's camera samples, cast as Embree streams of up to kRun neighbouring camera rays and
+// then shaded in the order they were added: the order of casting one ray at a time, so the
+// cache takes the same lookups and records.
+class CameraBatch {
+ public:
+  CameraBatch(const PassContext& pass, ThreadStats& stats) : pass_(pass), stats_(stats) { samples_.reserve(kRun); }
+
+  // `shade(sample)` is called for every sample added, by the time flush() returns.
+  template <class Shade>
+  void add(const CameraSample& sample, Shade&& shade) {
+    samples_.push_back(sample);
+    if (samples_.size() == kRun) flush(shade);
+  }
+
+  template <class Shade>
+  void flush(Shade&& shade) {
+    rays_.resize(samples_.size());
+    for (size_t i = 0; i < samples_.size(); ++i) rays_[i] = samples_[i].ray;
+    pass_.shading.accel.intersect_coherent(rays_, RayKind::primary, stats_.rays);
+    for (size_t i = 0; i < samples_.size(); ++i) {
+      samples_[i].ray = rays_[i];
+      shade(samples_[i]);
+    }
+    samples_.clear();
+  }
+
+ private:
+  static constexpr size_t kRun = 256;
+  const PassContext& pass_;
+  ThreadStats& stats_;
+  std::vector<CameraSample> samples_;
+  std::vector<RayQuery> rays_;
+};
 
 // Overture: only what the cache needs at the diffuse vertices of a pixel-centre camera path
 // (its first hit, and through mirrors, glass and glossy lobes the hits beyond: sample 0's
@@ -100,8 +155,7 @@ void prime_cache_at(const PassContext& pass, int px, int py, ThreadStats& stats)
     cached_indirect(pass, sp, 0, stats, chain_length);
     return Vec3(0);
   };
-  const uint32_t pixel_key = uint32_t(py) * uint32_t(ctx.camera.width()) + uint32_t(px);
-  const uint32_t events_key = hash_combine(hash_combine(pixel_key, 0u), ctx.settings.seed);
+  const uint32_t events_key = hash_combine(hash_combine(pixel_key_of(ctx.camera, px, py), 0u), ctx.settings.seed);
   camera_path_radiance(ctx, ctx.camera.eye(), dir, prime, events_key, stats.rays);
 }
 
@@ -115,15 +169,24 @@ void record_samples_taken(const PassContext& pass, int x, int y, int count, Thre
 void trace_fixed(const PassContext& pass, const Tile& tile, ThreadStats& stats) {
   const RenderSettings& s = pass.shading.settings;
   const int spp = s.samples_per_pixel();
+  const int w = tile.x1 - tile.x0, h = tile.y1 - tile.y0;
+  std::vector<PixelEstimate> estimates(size_t(w) * size_t(h));
+  std::vector<PixelIrradiance> pixels(estimates.size());
   CandidateSet nearby;  // free mode: records other threads add meanwhile join it at its next gather
-  for (int y = tile.y0; y < tile.y1; ++y)
-    for (int x = tile.x0; x < tile.x1; ++x) {
-      PixelEstimate estimate;
-      PixelIrradiance pixel;
-      const CameraLookups lookups = camera_lookups(s, nearby, pixel);
-      for (int i = 0; i < spp; ++i) estimate.add(shade_camera_sample(pass, x, y, i, lookups, stats));
-      pass.film->at(x, y) = estimate.mean();
-      record_samples_taken(pass, x, y, spp, stats);
+  CameraBatch batch(pass, stats);
+  const auto shade = [&](CameraSample& cs) {
+    estimates[cs.slot].add(shade_camera_sample(pass, cs, camera_lookups(s, nearby, pixels[cs.slot]), stats));
+  };
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) {
+      const uint32_t slot = uint32_t(j * w + i);
+      for (int n = 0; n < spp; ++n) batch.add(begin_camera_sample(pass.shading, slot, tile.x0 + i, tile.y0 + j, n), shade);
+    }
+  batch.flush(shade);
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) {
+      pass.film->at(tile.x0 + i, tile.y0 + j) = estimates[size_t(j) * size_t(w) + size_t(i)].mean();
+      record_samples_taken(pass, tile.x0 + i, tile.y0 + j, spp, stats);
     }
 }
 
@@ -141,16 +204,21 @@ void trace_adaptive(const PassContext& pass, const Tile& tile, ThreadStats& stat
   std::vector<uint8_t> active(estimates.size(), 1), converged(estimates.size(), 0);
   CandidateSet nearby;  // free mode: records other threads add meanwhile join it at its next gather
   std::vector<PixelIrradiance> pixels(estimates.size());  // kept from round to round
+  CameraBatch batch(pass, stats);
+  const auto shade = [&](CameraSample& cs) {
+    estimates[cs.slot].add(shade_camera_sample(pass, cs, camera_lookups(s, nearby, pixels[cs.slot]), stats));
+  };
   for (int target = adaptive_min_samples(spp); ; target = std::min(spp, target + adaptive_batch(spp))) {
     for (int j = 0; j < h; ++j)
       for (int i = 0; i < w; ++i) {
-        const size_t k = size_t(j) * size_t(w) + size_t(i);
-        if (!active[k]) continue;
-        const CameraLookups lookups = camera_lookups(s, nearby, pixels[k]);
-        for (int n = estimates[k].count(); n < target; ++n)
-          estimates[k].add(shade_camera_sample(pass, tile.x0 + i, tile.y0 + j, n, lookups, stats));
-        converged[k] = estimates[k].converged(s.noise_threshold);
+        const uint32_t slot = uint32_t(j * w + i);
+        if (!active[slot]) continue;
+        for (int n = estimates[slot].count(); n < target; ++n)
+          batch.add(begin_camera_sample(pass.shading, slot, tile.x0 + i, tile.y0 + j, n), shade);
       }
+    batch.flush(shade);
+    for (size_t k = 0; k < estimates.size(); ++k)
+      if (active[k]) converged[k] = estimates[k].converged(s.noise_threshold);
     if (target == spp) break;
     bool any_active = false;
     for (int j = 0; j < h; ++j)

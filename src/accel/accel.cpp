@@ -116,12 +116,17 @@ bool Accel::segment_occluded(Vec3 p, Vec3 n, Vec3 q, RayKind kind, RayCounts& co
   return occluded(origin, to / dist, tfar, kind, counts);
 }
 
-bool Accel::intersect(Vec3 o, Vec3 d, float tfar, Hit& hit, RayKind kind, RayCounts& counts) const {
+// A ray Embree may see (finite origin, valid direction), counted and logged as cast.
+bool Accel::accept(Vec3 o, Vec3 d, float tfar, RayKind kind, bool occlusion, RayCounts& counts) const {
   if (!valid_direction(d) || !is_finite(o)) return false;
   counts.add(kind);
-  if (ray_log_) ray_log_->add(o, d, tfar, int(kind), false);
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
+  if (ray_log_) ray_log_->add(o, d, tfar, int(kind), occlusion);
+  return true;
+}
+
+namespace {
+
+RTCRayHit embree_ray_hit(Vec3 o, Vec3 d, float tfar) {
   RTCRayHit rh;
   rh.ray.org_x = o.x; rh.ray.org_y = o.y; rh.ray.org_z = o.z;
   rh.ray.dir_x = d.x; rh.ray.dir_y = d.y; rh.ray.dir_z = d.z;
@@ -132,8 +137,12 @@ bool Accel::intersect(Vec3 o, Vec3 d, float tfar, Hit& hit, RayKind kind, RayCou
   rh.ray.time = 0;
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(rtc_scene_, &context, &rh);
-  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+  return rh;
+}
+
+}  // namespace
+
+void Accel::complete_hit(const RTCRayHit& rh, Hit& hit) const {
   hit.t = rh.ray.tfar;
   hit.tri = rh.hit.primID;
   hit.b1 = rh.hit.u;
@@ -141,13 +150,48 @@ bool Accel::intersect(Vec3 o, Vec3 d, float tfar, Hit& hit, RayKind kind, RayCou
   const Vec3 a = scene_.vertex(hit.tri, 0), b = scene_.vertex(hit.tri, 1), c = scene_.vertex(hit.tri, 2);
   hit.position = a * (1 - hit.b1 - hit.b2) + b * hit.b1 + c * hit.b2;
   hit.geometric_normal = normalize(cross(b - a, c - a));
+}
+
+bool Accel::intersect(Vec3 o, Vec3 d, float tfar, Hit& hit, RayKind kind, RayCounts& counts) const {
+  if (!accept(o, d, tfar, kind, false, counts)) return false;
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit rh = embree_ray_hit(o, d, tfar);
+  rtcIntersect1(rtc_scene_, &context, &rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+  complete_hit(rh, hit);
   return true;
 }
 
+void Accel::intersect_coherent(std::span<RayQuery> queries, RayKind kind, RayCounts& counts) const {
+  // Embree's streams take runs of a few hundred rays; invalid rays are left out of a run.
+  constexpr size_t kRun = 256;
+  RTCRayHit run[kRun];
+  uint32_t query_of[kRun];
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  for (size_t begin = 0; begin < queries.size();) {
+    unsigned count = 0;
+    for (; begin < queries.size() && count < kRun; ++begin) {
+      RayQuery& q = queries[begin];
+      q.found = false;
+      if (!accept(q.origin, q.dir, q.tfar, kind, false, counts)) continue;
+      run[count] = embree_ray_hit(q.origin, q.dir, q.tfar);
+      query_of[count++] = uint32_t(begin);
+    }
+    rtcIntersect1M(rtc_scene_, &context, run, count, sizeof(RTCRayHit));
+    for (unsigned i = 0; i < count; ++i) {
+      if (run[i].hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
+      RayQuery& q = queries[query_of[i]];
+      q.found = true;
+      complete_hit(run[i], q.hit);
+    }
+  }
+}
+
 bool Accel::occluded(Vec3 o, Vec3 d, float tfar, RayKind kind, RayCounts& counts) const {
-  if (!valid_direction(d) || !is_finite(o)) return true;
-  counts.add(kind);
-  if (ray_log_) ray_log_->add(o, d, tfar, int(kind), true);
+  if (!accept(o, d, tfar, kind, true, counts)) return true;
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRay ray;

@@ -1,6 +1,9 @@
 /*
  * accel.h: the Embree device and scene, built once from the Scene's triangle soup.
- * intersect() wraps rtcIntersect1, occluded() wraps rtcOccluded1. Rays with a non-finite
+ * intersect() wraps rtcIntersect1, occluded() wraps rtcOccluded1, and intersect_coherent()
+ * casts a run of neighbouring rays (a tile's camera rays) as one rtcIntersect1M stream with
+ * Embree's coherent traversal, which perf/raylimit measured 2.3-2.8x faster than single rays
+ * for camera rays (and no faster, or slower, for shadow and hemisphere rays). Rays with a non-finite
  * or zero direction are never handed to Embree (Debian's Embree asserts on them). Materials
  * with cut-outs (MTL d < 1, map_d) are seen through by every ray kind alike, through Embree's
  * intersection and occlusion filter functions, installed only when the scene has some.
@@ -8,6 +11,7 @@
 #pragma once
 #include <cstdint>
 #include <mutex>
+#include <span>
 #include <string>
 
 #include <embree3/rtcore.h>
@@ -38,6 +42,14 @@ struct Hit {
   Vec3 geometric_normal; // unit, counter-clockwise winding
 };
 
+// One ray of a stream and what it found (`hit` holds only where `found`).
+struct RayQuery {
+  Vec3 origin, dir;
+  float tfar = 1e30f;
+  bool found = false;
+  Hit hit;
+};
+
 class Accel {
  public:
   explicit Accel(const Scene& scene);
@@ -47,6 +59,9 @@ class Accel {
 
   bool intersect(Vec3 origin, Vec3 dir, float tfar, Hit& hit, RayKind kind, RayCounts& counts) const;
   bool occluded(Vec3 origin, Vec3 dir, float tfar, RayKind kind, RayCounts& counts) const;
+  // The closest hit of every query, as intersect() finds it one at a time; the queries should be
+  // coherent (similar origins and directions), or the stream is slower than single rays.
+  void intersect_coherent(std::span<RayQuery> queries, RayKind kind, RayCounts& counts) const;
   // A ray origin just off the surface on the side that `dir` leaves towards.
   Vec3 offset_origin(Vec3 p, Vec3 geometric_normal, Vec3 dir) const;
   // True if anything blocks the segment from `p` (offset off its surface) to the point `q` on
@@ -66,6 +81,8 @@ class Accel {
     std::string first;
   };
   static void record_error(void* log, RTCError code, const char* message);
+  bool accept(Vec3 origin, Vec3 dir, float tfar, RayKind kind, bool occlusion, RayCounts& counts) const;
+  void complete_hit(const RTCRayHit& rh, Hit& hit) const;
   void throw_if_failed(const char* step);
   [[noreturn]] void fail_building(RTCGeometry geometry, const char* step);
 
