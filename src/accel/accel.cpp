@@ -116,8 +116,11 @@ bool Accel::segment_occluded(Vec3 p, Vec3 n, Vec3 q, RayKind kind, RayCounts& co
   return occluded(origin, to / dist, tfar, kind, counts);
 }
 
-// A ray Embree may see (finite origin, valid direction), counted and logged as cast.
-bool Accel::accept(Vec3 o, Vec3 d, float tfar, RayKind kind, bool occlusion, RayCounts& counts) const {
+// A ray Embree may see (finite origin, valid direction), counted and logged as cast. Inlined:
+// called, its Vec3 arguments went through the stack in pieces that the next load straddled (a
+// store-forwarding stall), 4% of a default render's samples.
+[[gnu::always_inline]] inline bool Accel::accept(const Vec3& o, const Vec3& d, float tfar, RayKind kind, bool occlusion,
+                                                 RayCounts& counts) const {
   if (!valid_direction(d) || !is_finite(o)) return false;
   counts.add(kind);
   if (ray_log_) ray_log_->add(o, d, tfar, int(kind), occlusion);

@@ -81,7 +81,7 @@ class Accel {
     std::string first;
   };
   static void record_error(void* log, RTCError code, const char* message);
-  bool accept(Vec3 origin, Vec3 dir, float tfar, RayKind kind, bool occlusion, RayCounts& counts) const;
+  bool accept(const Vec3& origin, const Vec3& dir, float tfar, RayKind kind, bool occlusion, RayCounts& counts) const;
   void complete_hit(const RTCRayHit& rh, Hit& hit) const;
   void throw_if_failed(const char* step);
   [[noreturn]] void fail_building(RTCGeometry geometry, const char* step);
