@@ -28,6 +28,21 @@ if(ICRENDER_ASAN)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Link-time optimisation in optimised builds (not the sanitizer ones): calls between the parts'
+# libraries (Vec3 arguments, small accessors) are inlined across files. Measured on 2026-12-17,
+# 2 cores: render_s 0.93x Cornell, 0.95x Sponza at defaults, images bit-identical.
+option(ICRENDER_LTO "Link-time optimisation in Release and RelWithDebInfo builds" ON)
+if(ICRENDER_LTO AND CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo)$"
+   AND NOT (ICRENDER_TSAN OR ICRENDER_ASAN OR ICRENDER_FUZZ))
+  include(CheckIPOSupported)
+  check_ipo_supported(RESULT icr_lto_supported OUTPUT icr_lto_why LANGUAGES CXX)
+  if(icr_lto_supported)
+    set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
+  else()
+    message(STATUS "icrender: no link-time optimisation: ${icr_lto_why}")
+  endif()
+endif()
+
 find_package(TBB REQUIRED)
 find_package(Threads REQUIRED)
 find_package(embree 3 REQUIRED)
