@@ -75,6 +75,9 @@ Accel::Accel(const Scene& scene) : scene_(scene) {
   rtcReleaseGeometry(geom);
   rtcCommitScene(rtc_scene_);
   throw_if_failed("building the acceleration structure");
+  corners_.resize(3 * scene.triangle_count());
+  for (size_t t = 0; t < scene.triangle_count(); ++t)
+    for (int c = 0; c < 3; ++c) corners_[3 * t + size_t(c)] = scene.vertex(t, c);
   // Offsets scale with the scene's coordinates: float error grows with |p|.
   offset_scale_ = 2e-5f * std::max(1e-3f, max_abs_component(vmax(-scene.bounds.lo, scene.bounds.hi)));
 }
@@ -150,7 +153,8 @@ void Accel::complete_hit(const RTCRayHit& rh, Hit& hit) const {
   hit.tri = rh.hit.primID;
   hit.b1 = rh.hit.u;
   hit.b2 = rh.hit.v;
-  const Vec3 a = scene_.vertex(hit.tri, 0), b = scene_.vertex(hit.tri, 1), c = scene_.vertex(hit.tri, 2);
+  const Vec3* corner = &corners_[3 * size_t(hit.tri)];
+  const Vec3 a = corner[0], b = corner[1], c = corner[2];
   hit.position = a * (1 - hit.b1 - hit.b2) + b * hit.b1 + c * hit.b2;
   hit.geometric_normal = normalize(cross(b - a, c - a));
 }

@@ -13,6 +13,7 @@
 #include <mutex>
 #include <span>
 #include <string>
+#include <vector>
 
 #include <embree3/rtcore.h>
 
@@ -92,6 +93,9 @@ class Accel {
   RTCScene rtc_scene_ = nullptr;
   float offset_scale_ = 1e-4f;
   RayLog* ray_log_ = nullptr;
+  // Each triangle's three corner positions side by side (the Scene's, copied): a hit reads one
+  // place, where through the Scene's indices it read four (index, then three vertices).
+  std::vector<Vec3> corners_;
 };
 
 }  // namespace icr
