@@ -17,6 +17,8 @@ namespace {
 // What a timed interval costs beyond the work inside it (the tail of one clock read and the
 // head of the next: about 30 ns on this host's kvm-clock, a fifth of a lookup): the smallest
 // of many back-to-back intervals, measured once and subtracted from each timed lookup.
+constexpr double kPreemptedLookupSeconds = 20e-6;
+
 double clock_overhead_seconds() {
   static const double overhead = [] {
     double least = 1.0;
@@ -99,7 +101,10 @@ Vec3 cached_indirect(const PassContext& pass, const SurfacePoint& sp, uint32_t l
                                              : lookup(pass, sp, level, e);
   if (timed) {
     const double seconds = seconds_since(start) - clock_overhead_seconds();
-    stats.interpolate_seconds += 16 * std::max(0.0, seconds);
+    // A lookup takes 0.1-1 us. One timed across a preemption of this guest (milliseconds, a few
+    // in 80,000 on the Cornell box) was counted 16 times over and moved the share by up to 0.05
+    // from run to run; it is left out, as the time was not the lookup's.
+    if (seconds < kPreemptedLookupSeconds) stats.interpolate_seconds += 16 * std::max(0.0, seconds);
   }
   if (found) {
     ++stats.interpolated;

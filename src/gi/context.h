@@ -30,7 +30,7 @@ struct ThreadStats {
   uint64_t records_created = 0;
   uint64_t camera_samples = 0;     // taken by the final pass's pixels (adaptive sampling takes fewer)
   double record_seconds = 0;
-  double interpolate_seconds = 0;  // estimated from a timed 1-in-16 sample of lookups
+  double interpolate_seconds = 0;  // estimated from a timed 1-in-16 sample of lookups (preempted ones left out)
   ThreadStats& operator+=(const ThreadStats& o) {
     rays += o.rays;
     lookups += o.lookups;
