@@ -46,7 +46,7 @@ void cutout_filter(const RTCFilterFunctionNArguments* args) {
 
 }  // namespace
 
-Accel::Accel(const Scene& scene) : scene_(scene) {
+Accel::Accel(const Scene& scene) {
   device_ = rtcNewDevice(nullptr);
   if (!device_) throw std::runtime_error("Embree: cannot create a device");
   rtcSetDeviceErrorFunction(device_, record_error, &errors_);

@@ -87,7 +87,6 @@ class Accel {
   void throw_if_failed(const char* step);
   [[noreturn]] void fail_building(RTCGeometry geometry, const char* step);
 
-  const Scene& scene_;
   ErrorLog errors_;
   RTCDevice device_ = nullptr;
   RTCScene rtc_scene_ = nullptr;
