@@ -63,11 +63,14 @@ float surface_footprint(const PassContext& pass, const SurfacePoint& sp, float c
 // The same lookup answered from the candidate set, gathered afresh around the point where the
 // set is stale or does not cover it; `anchor`: see CandidateSet::interpolate.
 bool lookup_nearby(const PassContext& pass, const SurfacePoint& sp, uint32_t level, float chain_length,
-                   CandidateSet& nearby, ThreadStats& stats, Vec3& e, const Record** anchor) {
-  if (!nearby.covers(sp.p, level)) {
-    pass.cache->gather(sp.p, kCandidateReachPixels * surface_footprint(pass, sp, chain_length), level, nearby);
+                   NearbySets& sets, ThreadStats& stats, Vec3& e, const Record** anchor) {
+  CandidateSet* covering = sets.covering(sp.p, level);
+  if (!covering) {
+    covering = &sets.least_recent();
+    pass.cache->gather(sp.p, kCandidateReachPixels * surface_footprint(pass, sp, chain_length), level, *covering);
     ++stats.candidate_gathers;
   }
+  const CandidateSet& nearby = *covering;
   ++stats.candidate_lookups;
   if (!pass.tile_records) return nearby.interpolate(sp.p, sp.ns, e, anchor);
   IrradianceSum sum;
@@ -79,13 +82,14 @@ bool lookup_nearby(const PassContext& pass, const SurfacePoint& sp, uint32_t lev
 // else the candidate set's, which the pixel then remembers.
 bool lookup_for_pixel(const PassContext& pass, const SurfacePoint& sp, float chain_length, CameraLookups& camera,
                       ThreadStats& stats, Vec3& e) {
-  if (camera.pixel && camera.pixel->answers(sp.p, sp.ns, pass.cache->global().accuracy(), e)) {
+  PixelIrradiance* pixel = camera.pixel ? &camera.pixel->for_chain(chain_length) : nullptr;
+  if (pixel && pixel->answers(sp.p, sp.ns, pass.cache->global().accuracy(), e)) {
     ++stats.pixel_reuses;
     return true;
   }
   const Record* anchor = nullptr;
   const bool found = lookup_nearby(pass, sp, 0, chain_length, *camera.nearby, stats, e, &anchor);
-  if (found && camera.pixel) camera.pixel->remember(sp.p, surface_footprint(pass, sp, chain_length), e, anchor);
+  if (found && pixel) pixel->remember(sp.p, surface_footprint(pass, sp, chain_length), e, anchor);
   return found;
 }
 

@@ -19,18 +19,61 @@ namespace icr {
 // 2.5x the gathers; 4: more candidates than the gathers saved).
 constexpr float kCandidateReachPixels = 3.0f;
 
-// What a camera sample's lookup may answer from (LookupMode): its tile's candidate set (null:
-// walk the octree) and its pixel's last answer (null: interpolate every sample).
+// A tile's candidate sets: the last kSets gathered, so that lookups alternating between places
+// far apart each find theirs. A camera path with a glossy or specular event looks up at its hit
+// and again where the lobe's ray lands; with one set, the classroom (glossy floor and desks)
+// gathered afresh at 85% of its candidate lookups, and the gathers took a quarter of its samples.
+class NearbySets {
+ public:
+  // The set that covers a lookup at x of `level`, or null.
+  CandidateSet* covering(Vec3 x, uint32_t level) {
+    for (int i = 0; i < kSets; ++i)
+      if (sets_[i].covers(x, level)) {
+        last_used_[i] = ++clock_;
+        return &sets_[i];
+      }
+    return nullptr;
+  }
+  // The set to gather afresh: the one used least recently.
+  CandidateSet& least_recent() {
+    int oldest = 0;
+    for (int i = 1; i < kSets; ++i)
+      if (last_used_[i] < last_used_[oldest]) oldest = i;
+    last_used_[oldest] = ++clock_;
+    return sets_[oldest];
+  }
+  // Stale (a record was just added to the cache): every lookup's next gather is afresh.
+  void invalidate() {
+    for (CandidateSet& set : sets_) set.invalidate();
+  }
+
+ private:
+  static constexpr int kSets = 4;
+  CandidateSet sets_[kSets];
+  uint64_t last_used_[kSets] = {};
+  uint64_t clock_ = 0;
+};
+
+// A pixel's last answers (pixel_irradiance.h): one for the surfaces its camera rays hit, one for
+// those seen through a glossy or specular event, so that a path with such an event does not
+// replace, at every sample, the answer the next sample's own hit would take.
+struct PixelAnswers {
+  PixelIrradiance seen_directly, seen_through_events;
+  PixelIrradiance& for_chain(float chain_length) { return chain_length > 0 ? seen_through_events : seen_directly; }
+};
+
+// What a camera sample's lookup may answer from (LookupMode): its tile's candidate sets (null:
+// walk the octree) and its pixel's last answers (null: interpolate every sample).
 struct CameraLookups {
-  CandidateSet* nearby = nullptr;
-  PixelIrradiance* pixel = nullptr;
+  NearbySets* nearby = nullptr;
+  PixelAnswers* pixel = nullptr;
 };
 
 // `level` is the bounce level (0 at camera hits); `stats` is the calling thread's;
 // `chain_length`: see cache_insert (camera hits seen through mirrors or glass).
-// `camera` (camera hits, level 0 only; null: walk the octree): a lookup the tile's set covers is
-// answered from it; one it does not cover, and the first after this thread made a record,
-// gathers it afresh around the lookup's point (so a record made by one sample is seen by the
+// `camera` (camera hits, level 0 only; null: walk the octree): a lookup one of the tile's sets
+// covers is answered from it; one none covers, and the first after this thread made a record,
+// gathers the least recently used set afresh around the lookup's point (so a record made by one sample is seen by the
 // next, as in a walk). With a pixel, its last answer serves where pixel_irradiance.h says.
 Vec3 cached_indirect(const PassContext& pass, const SurfacePoint& sp, uint32_t level, ThreadStats& stats,
                      float chain_length = 0, CameraLookups* camera = nullptr);

@@ -40,8 +40,8 @@ float pick_1d(int i, int n, uint32_t scramble, Rng& rng, bool progressive) {
 }
 
 // What a camera sample's lookups may answer from under the settings' LookupMode: the tile's
-// candidate set and the pixel's last answer (cached_indirect.h).
-CameraLookups camera_lookups(const RenderSettings& s, CandidateSet& nearby, PixelIrradiance& pixel) {
+// candidate sets and the pixel's last answers (cached_indirect.h).
+CameraLookups camera_lookups(const RenderSettings& s, NearbySets& nearby, PixelAnswers& pixel) {
   if (s.lookups == LookupMode::walk) return {};
   return {&nearby, s.lookups == LookupMode::pixel ? &pixel : nullptr};
 }
@@ -171,8 +171,8 @@ void trace_fixed(const PassContext& pass, const Tile& tile, ThreadStats& stats) 
   const int spp = s.samples_per_pixel();
   const int w = tile.x1 - tile.x0, h = tile.y1 - tile.y0;
   std::vector<PixelEstimate> estimates(size_t(w) * size_t(h));
-  std::vector<PixelIrradiance> pixels(estimates.size());
-  CandidateSet nearby;  // free mode: records other threads add meanwhile join it at its next gather
+  std::vector<PixelAnswers> pixels(estimates.size());
+  NearbySets nearby;  // free mode: records other threads add meanwhile join a set at its next gather
   CameraBatch batch(pass, stats);
   const auto shade = [&](CameraSample& cs) {
     estimates[cs.slot].add(shade_camera_sample(pass, cs, camera_lookups(s, nearby, pixels[cs.slot]), stats));
@@ -202,8 +202,8 @@ void trace_adaptive(const PassContext& pass, const Tile& tile, ThreadStats& stat
   const int w = tile.x1 - tile.x0, h = tile.y1 - tile.y0;
   std::vector<PixelEstimate> estimates(size_t(w) * size_t(h));
   std::vector<uint8_t> active(estimates.size(), 1), converged(estimates.size(), 0);
-  CandidateSet nearby;  // free mode: records other threads add meanwhile join it at its next gather
-  std::vector<PixelIrradiance> pixels(estimates.size());  // kept from round to round
+  NearbySets nearby;  // free mode: records other threads add meanwhile join a set at its next gather
+  std::vector<PixelAnswers> pixels(estimates.size());  // kept from round to round
   CameraBatch batch(pass, stats);
   const auto shade = [&](CameraSample& cs) {
     estimates[cs.slot].add(shade_camera_sample(pass, cs, camera_lookups(s, nearby, pixels[cs.slot]), stats));
