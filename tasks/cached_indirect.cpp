@@ -64,7 +64,9 @@ float surface_footprint(const PassContext& pass, const SurfacePoint& sp, float c
 // set is stale or does not cover it; `anchor`: see CandidateSet::interpolate.
 bool lookup_nearby(const PassContext& pass, const SurfacePoint& sp, uint32_t level, float chain_length,
                    NearbySets& sets, ThreadStats& stats, Vec3& e, const Record** anchor) {
-  CandidateSet* covering = sets.covering(sp.p, level);
+  const bool through_events = chain_length > 0;
+  CandidateSet* covering = sets.covering(sp.p, level, through_events);
+  if (!covering && !sets.worth_gathering(through_events)) return lookup(pass, sp, level, e);  // no anchor
   if (!covering) {
     covering = &sets.least_recent();
     pass.cache->gather(sp.p, kCandidateReachPixels * surface_footprint(pass, sp, chain_length), level, *covering);

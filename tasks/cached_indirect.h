@@ -23,16 +23,28 @@ constexpr float kCandidateReachPixels = 3.0f;
 // far apart each find theirs. A camera path with a glossy or specular event looks up at its hit
 // and again where the lobe's ray lands; with one set, the classroom (glossy floor and desks)
 // gathered afresh at 85% of its candidate lookups, and the gathers took a quarter of its samples.
+//
+// Lookups seen through such events may still land far apart every time (a glossy lobe spreads
+// its rays over the room): once most of a tile's such lookups found no set to answer them, the
+// ones no set covers walk the octree instead of gathering a set that no other lookup would use
+// (a gather there cost about 2.6 us, several walks).
 class NearbySets {
  public:
-  // The set that covers a lookup at x of `level`, or null.
-  CandidateSet* covering(Vec3 x, uint32_t level) {
+  // The set that covers a lookup at x of `level`, or null. `through_events`: the lookup is at a
+  // surface seen through a glossy or specular event.
+  CandidateSet* covering(Vec3 x, uint32_t level, bool through_events) {
+    through_lookups_ += through_events;
     for (int i = 0; i < kSets; ++i)
       if (sets_[i].covers(x, level)) {
         last_used_[i] = ++clock_;
+        through_covered_ += through_events;
         return &sets_[i];
       }
     return nullptr;
+  }
+  // Whether a lookup no set covers should gather one (else walk the octree).
+  bool worth_gathering(bool through_events) const {
+    return !through_events || through_lookups_ < kTrial || 2 * through_covered_ >= through_lookups_;
   }
   // The set to gather afresh: the one used least recently.
   CandidateSet& least_recent() {
@@ -49,9 +61,11 @@ class NearbySets {
 
  private:
   static constexpr int kSets = 4;
+  static constexpr uint32_t kTrial = 16;  // lookups through events before they may walk
   CandidateSet sets_[kSets];
   uint64_t last_used_[kSets] = {};
   uint64_t clock_ = 0;
+  uint32_t through_lookups_ = 0, through_covered_ = 0;
 };
 
 // A pixel's last answers (pixel_irradiance.h): one for the surfaces its camera rays hit, one for
