@@ -9,6 +9,8 @@
  *    within a small fraction of its own pixel noise of the walk's (bands below).
  * The sets and the pixels' answers must also really serve: every camera sample's lookup comes
  * from the set, one gather serves more than one pixel, and most samples take their pixel's answer.
+ * On the glossy Cornell box, whose paths look up again beyond glossy and specular events, the same
+ * holds, with the tile's sets and octree walks both answering.
  */
 #include <gtest/gtest.h>
 
@@ -28,9 +30,12 @@ struct Rendered {
 };
 
 // `adaptive`: adaptive sampling at its default threshold (up to 4 samples); false: 4 each.
+// `glossy`: the glossy Cornell box (a mirror block, glass and Phong lobes, tests/data), whose
+// paths look up again where their glossy and specular events land.
 Rendered render(LookupMode lookups, CacheVariant variant, int threads, bool deterministic, bool overture = true,
-                bool adaptive = true) {
-  SceneDesc desc = test::load_desc(test::source_dir() / "scenes" / "cornell.json");
+                bool adaptive = true, bool glossy = false) {
+  SceneDesc desc = test::load_desc(glossy ? test::source_dir() / "tests" / "data" / "cornell-glossy-small.json"
+                                          : test::source_dir() / "scenes" / "cornell.json");
   desc.camera.width = 150;
   desc.camera.height = 100;
   desc.render.spp = 4;
@@ -63,9 +68,9 @@ bool same_record(const Record& a, const Record& b) {
 // (relative to 1e-3 + |walk|) and `max_absolute`, and the images' RMSE (pixels clamped to 1) at
 // most `max_rmse`.
 void expect_same_computation(LookupMode mode, CacheVariant variant, int threads, bool deterministic, bool adaptive,
-                             float max_relative, float max_absolute, double max_rmse) {
-  const Rendered walk = render(LookupMode::walk, variant, threads, deterministic, true, adaptive);
-  const Rendered other = render(mode, variant, threads, deterministic, true, adaptive);
+                             float max_relative, float max_absolute, double max_rmse, bool glossy = false) {
+  const Rendered walk = render(LookupMode::walk, variant, threads, deterministic, true, adaptive, glossy);
+  const Rendered other = render(mode, variant, threads, deterministic, true, adaptive, glossy);
   EXPECT_EQ(walk.stats.totals.candidate_gathers, 0u);
   EXPECT_EQ(other.stats.totals.lookups, walk.stats.totals.lookups);
   EXPECT_EQ(other.stats.totals.interpolated, walk.stats.totals.interpolated) << "hits and misses differ";
@@ -118,6 +123,31 @@ TEST(PixelAnswers, LwComputesWhatTheWalkComputes) { expect_pixel_answers_compute
 TEST(PixelAnswers, WfComputesWhatTheWalkComputes) { expect_pixel_answers_compute_what_the_walk_computes(CacheVariant::wf); }
 TEST(PixelAnswers, DeterministicPassesComputeWhatTheWalkComputes) {
   expect_pixel_answers_compute_what_the_walk_computes(CacheVariant::wf, 2, true);
+}
+
+// Lookups seen through glossy and specular events: the tile's sets answer where they cover, the
+// octree walk where such lookups land too far apart (NearbySets); summation order alone again.
+TEST(PixelCandidates, GlossyPathsComputeWhatTheWalkComputes) {
+  expect_same_computation(LookupMode::sample, CacheVariant::wf, 1, false, true, 1e-4f, 1e-4f, 1e-5, true);
+}
+
+// The same with the pixels' answers (one for hits, one for surfaces seen through events).
+// Measured: RMSE 2.0e-4 against the walk's, largest pixel difference 6.0e-3 (the bands as for the
+// plain box).
+TEST(PixelAnswers, GlossyPathsComputeWhatTheWalkComputes) {
+  expect_same_computation(LookupMode::pixel, CacheVariant::wf, 1, false, false, 1.0f, 0.02f, 8e-4, true);
+}
+
+// On the glossy box both of NearbySets' answers serve: most camera lookups come from a set, and
+// some, seen through glossy lobes no set covers, walk the octree (they count as no set's).
+// Measured: 41,057 of 46,009 lookups from a set, 5,289 gathers.
+TEST(PixelCandidates, GlossyPathsTakeSetsAndWalks) {
+  const Rendered run = render(LookupMode::sample, CacheVariant::wf, 1, false, false, true, true);
+  const ThreadStats& t = run.stats.totals;
+  ASSERT_GT(t.lookups, 10000u);
+  EXPECT_GT(double(t.candidate_lookups), 0.5 * double(t.lookups)) << t.candidate_lookups << " of " << t.lookups;
+  EXPECT_LT(t.candidate_lookups, t.lookups) << "no lookup walked";
+  EXPECT_LT(double(t.candidate_gathers), 0.5 * double(t.candidate_lookups)) << t.candidate_gathers << " gathers";
 }
 
 // Without the overture every lookup is a camera sample's (one bounce: no deeper lookups), and
