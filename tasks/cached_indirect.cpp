@@ -14,11 +14,12 @@
 namespace icr {
 namespace {
 
+// A timed lookup longer than this was preempted (a lookup takes 0.1-1 us): not counted.
+constexpr double kPreemptedLookupSeconds = 20e-6;
+
 // What a timed interval costs beyond the work inside it (the tail of one clock read and the
 // head of the next: about 30 ns on this host's kvm-clock, a fifth of a lookup): the smallest
 // of many back-to-back intervals, measured once and subtracted from each timed lookup.
-constexpr double kPreemptedLookupSeconds = 20e-6;
-
 double clock_overhead_seconds() {
   static const double overhead = [] {
     double least = 1.0;
@@ -60,8 +61,9 @@ float surface_footprint(const PassContext& pass, const SurfacePoint& sp, float c
   return pixel / std::max(facing, 0.5f);
 }
 
-// The same lookup answered from the candidate set, gathered afresh around the point where the
-// set is stale or does not cover it; `anchor`: see CandidateSet::interpolate.
+// The same lookup answered from one of the tile's candidate sets, the least recent gathered
+// afresh around the point where none covers it, or from a walk where NearbySets says a set would
+// serve no other lookup (then `anchor` stays null); `anchor`: see CandidateSet::interpolate.
 bool lookup_nearby(const PassContext& pass, const SurfacePoint& sp, uint32_t level, float chain_length,
                    NearbySets& sets, ThreadStats& stats, Vec3& e, const Record** anchor) {
   const bool through_events = chain_length > 0;

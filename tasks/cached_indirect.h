@@ -87,8 +87,9 @@ struct CameraLookups {
 // `chain_length`: see cache_insert (camera hits seen through mirrors or glass).
 // `camera` (camera hits, level 0 only; null: walk the octree): a lookup one of the tile's sets
 // covers is answered from it; one none covers, and the first after this thread made a record,
-// gathers the least recently used set afresh around the lookup's point (so a record made by one sample is seen by the
-// next, as in a walk). With a pixel, its last answer serves where pixel_irradiance.h says.
+// gathers the least recently used set afresh around the lookup's point (so a record made by one
+// sample is seen by the next, as in a walk), or walks (NearbySets). With a pixel, its last
+// answers serve where pixel_irradiance.h says.
 Vec3 cached_indirect(const PassContext& pass, const SurfacePoint& sp, uint32_t level, ThreadStats& stats,
                      float chain_length = 0, CameraLookups* camera = nullptr);
 

@@ -46,38 +46,37 @@ CameraLookups camera_lookups(const RenderSettings& s, NearbySets& nearby, PixelA
   return {&nearby, s.lookups == LookupMode::pixel ? &pixel : nullptr};
 }
 
-// A camera sample up to its camera ray: the ray, and the sample's random stream after the
-// jitter's draws, so that shading draws what it drew when each ray was cast as it was made.
+// A camera sample up to its camera ray: the sample's random stream after the jitter's draws, so
+// that shading draws what it drew when each ray was cast as it was made, and its pixel's keys.
 struct CameraSample {
-  uint32_t slot;  // the pixel's index in the caller's arrays
-  int px, py, sample;
+  uint32_t slot;      // the pixel's index in the tile's arrays
+  int sample;
+  uint32_t pixel_key; // the pixel's index in the image
+  uint32_t scramble;  // of every sequence of the pixel (jitter, light point, light choice, first bounce)
   Rng rng;
-  RayQuery ray;
 };
-
-// The scramble of every sequence of a pixel (jitter, light point, light choice, first bounce),
-// by the seed too: the progressive ones draw nothing from rng, and without the seed they were
-// the same for every --seed.
-uint32_t pixel_scramble(uint32_t pixel_key, const RenderSettings& s) { return hash_combine(pixel_key, s.seed); }
 
 uint32_t pixel_key_of(const Camera& camera, int px, int py) { return uint32_t(py) * uint32_t(camera.width()) + uint32_t(px); }
 
-CameraSample begin_camera_sample(const ShadingContext& ctx, uint32_t slot, int px, int py, int sample) {
+// Sample `sample` of pixel (px, py) and its camera ray, into `ray`.
+CameraSample begin_camera_sample(const ShadingContext& ctx, uint32_t slot, int px, int py, int sample, RayQuery& ray) {
   const RenderSettings& s = ctx.settings;
   const uint32_t pixel_key = pixel_key_of(ctx.camera, px, py);
-  CameraSample cs{slot, px, py, sample, Rng(pixel_key, uint32_t(sample), 0xca3e + s.seed * 0x9e3779b9u), RayQuery{}};
+  // The sequences are scrambled by the seed too: the progressive ones draw nothing from rng, and
+  // without the seed they were the same for every --seed.
+  CameraSample cs{slot, sample, pixel_key, hash_combine(pixel_key, s.seed),
+                  Rng(pixel_key, uint32_t(sample), 0xca3e + s.seed * 0x9e3779b9u)};
   float jx, jy;
-  sample_2d(sample, s.samples_per_pixel(), pixel_scramble(pixel_key, s), cs.rng, s.noise_threshold > 0, jx, jy);
-  cs.ray.origin = ctx.camera.eye();
-  cs.ray.dir = ctx.camera.direction(float(px) + jx, float(py) + jy);
+  sample_2d(sample, s.samples_per_pixel(), cs.scramble, cs.rng, s.noise_threshold > 0, jx, jy);
+  ray = RayQuery{ctx.camera.eye(), ctx.camera.direction(float(px) + jx, float(py) + jy), 1e30f, false, Hit{}};
   return cs;
 }
 
-Vec3 shade_camera_sample(const PassContext& pass, CameraSample& cs, CameraLookups lookups, ThreadStats& stats) {
+Vec3 shade_camera_sample(const PassContext& pass, CameraSample& cs, const RayQuery& ray, CameraLookups lookups,
+                         ThreadStats& stats) {
   const ShadingContext& ctx = pass.shading;
   const RenderSettings& s = ctx.settings;
-  const uint32_t pixel_key = pixel_key_of(ctx.camera, cs.px, cs.py);
-  const uint32_t scramble = pixel_scramble(pixel_key, s);
+  const uint32_t scramble = cs.scramble;
   const int sample = cs.sample, spp = s.samples_per_pixel();
   const bool progressive = s.noise_threshold > 0;
   Rng& rng = cs.rng;
@@ -106,42 +105,73 @@ Vec3 shade_camera_sample(const PassContext& pass, CameraSample& cs, CameraLookup
     }
     return e;
   };
-  const uint32_t events_key = hash_combine(hash_combine(pixel_key, uint32_t(sample)), s.seed);
-  return camera_path_radiance(ctx, cs.ray, diffuse_irradiance, events_key, stats.rays);
+  const uint32_t events_key = hash_combine(hash_combine(cs.pixel_key, uint32_t(sample)), s.seed);
+  return camera_path_radiance(ctx, ray, diffuse_irradiance, events_key, stats.rays);
 }
 
-// A tile's camera samples, cast as Embree streams of up to kRun neighbouring camera rays and
-// then shaded in the order they were added: the order of casting one ray at a time, so the
-// cache takes the same lookups and records.
-class CameraBatch {
+// What a tile's camera samples share: each pixel's estimate and last answers, the tile's
+// candidate sets, and the stream their camera rays are cast in. Samples are cast as Embree
+// streams of up to kRun neighbouring camera rays, then shaded in the order they were taken: the
+// order of casting one ray at a time, so the cache takes the same lookups and records.
+class TileSampler {
  public:
-  CameraBatch(const PassContext& pass, ThreadStats& stats) : pass_(pass), stats_(stats) { samples_.reserve(kRun); }
-
-  // `shade(sample)` is called for every sample added, by the time flush() returns.
-  template <class Shade>
-  void add(const CameraSample& sample, Shade&& shade) {
-    samples_.push_back(sample);
-    if (samples_.size() == kRun) flush(shade);
+  TileSampler(const PassContext& pass, const Tile& tile, ThreadStats& stats)
+      : pass_(pass), tile_(tile), stats_(stats), width_(tile.x1 - tile.x0),
+        estimates_(size_t(width_) * size_t(tile.y1 - tile.y0)), pixels_(estimates_.size()) {
+    samples_.reserve(kRun);
+    rays_.reserve(kRun);
   }
 
-  template <class Shade>
-  void flush(Shade&& shade) {
-    rays_.resize(samples_.size());
-    for (size_t i = 0; i < samples_.size(); ++i) rays_[i] = samples_[i].ray;
+  // Pixel (i, j) of the tile, row-major.
+  uint32_t slot(int i, int j) const { return uint32_t(j * width_ + i); }
+  const PixelEstimate& estimate(size_t slot) const { return estimates_[slot]; }
+
+  // Samples [from, to) of the tile's pixel (i, j): in its estimate once flush() has returned.
+  void take(int i, int j, int from, int to) {
+    for (int n = from; n < to; ++n) {
+      samples_.push_back(begin_camera_sample(pass_.shading, slot(i, j), tile_.x0 + i, tile_.y0 + j, n, rays_.emplace_back()));
+      if (samples_.size() == kRun) flush();
+    }
+  }
+
+  void flush() {
     pass_.shading.accel.intersect_coherent(rays_, RayKind::primary, stats_.rays);
-    for (size_t i = 0; i < samples_.size(); ++i) {
-      samples_[i].ray = rays_[i];
-      shade(samples_[i]);
+    const RenderSettings& s = pass_.shading.settings;
+    for (size_t k = 0; k < samples_.size(); ++k) {
+      CameraSample& cs = samples_[k];
+      estimates_[cs.slot].add(shade_camera_sample(pass_, cs, rays_[k], camera_lookups(s, nearby_, pixels_[cs.slot]), stats_));
     }
     samples_.clear();
+    rays_.clear();
+  }
+
+  // Every pixel's mean to the film, and its count of samples to the statistics.
+  void write_film() {
+    for (int j = 0; j < tile_.y1 - tile_.y0; ++j)
+      for (int i = 0; i < width_; ++i) {
+        const PixelEstimate& e = estimates_[slot(i, j)];
+        pass_.film->at(tile_.x0 + i, tile_.y0 + j) = e.mean();
+        record_samples_taken(tile_.x0 + i, tile_.y0 + j, e.count());
+      }
   }
 
  private:
+  void record_samples_taken(int x, int y, int count) {
+    stats_.camera_samples += uint64_t(count);
+    if (pass_.samples_taken)
+      (*pass_.samples_taken)[size_t(y) * size_t(pass_.shading.camera.width()) + size_t(x)] = uint32_t(count);
+  }
+
   static constexpr size_t kRun = 256;
   const PassContext& pass_;
+  const Tile& tile_;
   ThreadStats& stats_;
+  const int width_;
+  std::vector<PixelEstimate> estimates_;
+  std::vector<PixelAnswers> pixels_;  // kept from round to round
+  NearbySets nearby_;                 // free mode: records other threads add meanwhile join a set at its next gather
   std::vector<CameraSample> samples_;
-  std::vector<RayQuery> rays_;
+  std::vector<RayQuery> rays_;        // samples_[k]'s camera ray
 };
 
 // Overture: only what the cache needs at the diffuse vertices of a pixel-centre camera path
@@ -159,35 +189,14 @@ void prime_cache_at(const PassContext& pass, int px, int py, ThreadStats& stats)
   camera_path_radiance(ctx, ctx.camera.eye(), dir, prime, events_key, stats.rays);
 }
 
-void record_samples_taken(const PassContext& pass, int x, int y, int count, ThreadStats& stats) {
-  stats.camera_samples += uint64_t(count);
-  if (pass.samples_taken)
-    (*pass.samples_taken)[size_t(y) * size_t(pass.shading.camera.width()) + size_t(x)] = uint32_t(count);
-}
-
 // Every pixel of the tile gets samples_per_pixel() camera samples.
 void trace_fixed(const PassContext& pass, const Tile& tile, ThreadStats& stats) {
-  const RenderSettings& s = pass.shading.settings;
-  const int spp = s.samples_per_pixel();
-  const int w = tile.x1 - tile.x0, h = tile.y1 - tile.y0;
-  std::vector<PixelEstimate> estimates(size_t(w) * size_t(h));
-  std::vector<PixelAnswers> pixels(estimates.size());
-  NearbySets nearby;  // free mode: records other threads add meanwhile join a set at its next gather
-  CameraBatch batch(pass, stats);
-  const auto shade = [&](CameraSample& cs) {
-    estimates[cs.slot].add(shade_camera_sample(pass, cs, camera_lookups(s, nearby, pixels[cs.slot]), stats));
-  };
-  for (int j = 0; j < h; ++j)
-    for (int i = 0; i < w; ++i) {
-      const uint32_t slot = uint32_t(j * w + i);
-      for (int n = 0; n < spp; ++n) batch.add(begin_camera_sample(pass.shading, slot, tile.x0 + i, tile.y0 + j, n), shade);
-    }
-  batch.flush(shade);
-  for (int j = 0; j < h; ++j)
-    for (int i = 0; i < w; ++i) {
-      pass.film->at(tile.x0 + i, tile.y0 + j) = estimates[size_t(j) * size_t(w) + size_t(i)].mean();
-      record_samples_taken(pass, tile.x0 + i, tile.y0 + j, spp, stats);
-    }
+  TileSampler tile_samples(pass, tile, stats);
+  const int spp = pass.shading.settings.samples_per_pixel();
+  for (int j = 0; j < tile.y1 - tile.y0; ++j)
+    for (int i = 0; i < tile.x1 - tile.x0; ++i) tile_samples.take(i, j, 0, spp);
+  tile_samples.flush();
+  tile_samples.write_film();
 }
 
 // Adaptive sampling (noise_threshold > 0): the tile's pixels take samples in rounds, the
@@ -200,25 +209,17 @@ void trace_adaptive(const PassContext& pass, const Tile& tile, ThreadStats& stat
   const RenderSettings& s = pass.shading.settings;
   const int spp = s.samples_per_pixel();
   const int w = tile.x1 - tile.x0, h = tile.y1 - tile.y0;
-  std::vector<PixelEstimate> estimates(size_t(w) * size_t(h));
-  std::vector<uint8_t> active(estimates.size(), 1), converged(estimates.size(), 0);
-  NearbySets nearby;  // free mode: records other threads add meanwhile join a set at its next gather
-  std::vector<PixelAnswers> pixels(estimates.size());  // kept from round to round
-  CameraBatch batch(pass, stats);
-  const auto shade = [&](CameraSample& cs) {
-    estimates[cs.slot].add(shade_camera_sample(pass, cs, camera_lookups(s, nearby, pixels[cs.slot]), stats));
-  };
+  TileSampler tile_samples(pass, tile, stats);
+  std::vector<uint8_t> active(size_t(w) * size_t(h), 1), converged(active.size(), 0);
   for (int target = adaptive_min_samples(spp); ; target = std::min(spp, target + adaptive_batch(spp))) {
     for (int j = 0; j < h; ++j)
       for (int i = 0; i < w; ++i) {
-        const uint32_t slot = uint32_t(j * w + i);
-        if (!active[slot]) continue;
-        for (int n = estimates[slot].count(); n < target; ++n)
-          batch.add(begin_camera_sample(pass.shading, slot, tile.x0 + i, tile.y0 + j, n), shade);
+        const uint32_t slot = tile_samples.slot(i, j);
+        if (active[slot]) tile_samples.take(i, j, tile_samples.estimate(slot).count(), target);
       }
-    batch.flush(shade);
-    for (size_t k = 0; k < estimates.size(); ++k)
-      if (active[k]) converged[k] = estimates[k].converged(s.noise_threshold);
+    tile_samples.flush();
+    for (size_t k = 0; k < active.size(); ++k)
+      if (active[k]) converged[k] = tile_samples.estimate(k).converged(s.noise_threshold);
     if (target == spp) break;
     bool any_active = false;
     for (int j = 0; j < h; ++j)
@@ -234,12 +235,7 @@ void trace_adaptive(const PassContext& pass, const Tile& tile, ThreadStats& stat
       }
     if (!any_active) break;
   }
-  for (int j = 0; j < h; ++j)
-    for (int i = 0; i < w; ++i) {
-      const PixelEstimate& e = estimates[size_t(j) * size_t(w) + size_t(i)];
-      pass.film->at(tile.x0 + i, tile.y0 + j) = e.mean();
-      record_samples_taken(pass, tile.x0 + i, tile.y0 + j, e.count(), stats);
-    }
+  tile_samples.write_film();
 }
 
 }  // namespace
