@@ -93,10 +93,10 @@ icr_part(core LIBS TBB::tbb Threads::Threads ${CMAKE_DL_LIBS}
   SOURCES src/core/sampling.cpp src/core/error.cpp src/core/atomic_file.cpp src/core/progress.cpp src/core/image_codec.cpp
           src/core/module.cpp src/core/large_buffer.cpp)
 set_target_properties(icr_core PROPERTIES POSITION_INDEPENDENT_CODE ON)  # the image module links it too
-target_compile_definitions(icr_core PRIVATE ICRENDER_MODULE_DIR="${CMAKE_BINARY_DIR}")
 
 # The image module: the only code that links OpenImageIO (263 shared libraries, 0.45 s to load),
-# dlopen'ed on first use (core/image_codec.h); it lives beside the icrender executable.
+# dlopen'ed on first use (core/image_codec.h); it lives beside the icrender executable (installed:
+# lib/icrender/, core/module.h).
 add_library(icrender_oiio MODULE src/oiio/oiio_codec.cpp)
 target_link_libraries(icrender_oiio PRIVATE icr_core PkgConfig::OIIO)
 set_target_properties(icrender_oiio PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
@@ -104,7 +104,6 @@ set_target_properties(icrender_oiio PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIREC
 icr_part(scene DEPENDS core LIBS tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json
   SOURCES src/scene/assets.cpp src/scene/camera.cpp src/scene/texture.cpp src/scene/mesh.cpp
           src/scene/scene_desc.cpp src/scene/scene.cpp src/scene/bsdf.cpp)
-target_compile_definitions(icr_scene PRIVATE ICRENDER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 icr_part(accel DEPENDS core scene LIBS embree TBB::tbb SOURCES src/accel/accel.cpp src/accel/ray_log.cpp)
 icr_part(light DEPENDS core scene accel SOURCES src/light/lights.cpp src/light/emitter_groups.cpp)
 icr_part(cache DEPENDS core LIBS TBB::tbb
@@ -166,3 +165,65 @@ if(ICRENDER_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# The build folder's own configuration, never installed: beside each of its executables,
+# icrender-assets.txt ends the asset search path (scene/assets.h) with ../shared/scenes from the
+# working directory and beside the source tree, and the executables below build/ (tests/, perf/)
+# find the modules through links beside them (core/module.h looks in the executable's folder first).
+cmake_path(SET icr_shared_scenes NORMALIZE "${CMAKE_CURRENT_SOURCE_DIR}/../shared/scenes")
+function(icr_build_tree_folder dir)
+  file(MAKE_DIRECTORY ${dir})
+  file(WRITE ${dir}/icrender-assets.txt "../shared/scenes\n${icr_shared_scenes}\n")
+  if(NOT dir STREQUAL CMAKE_BINARY_DIR)
+    foreach(module icrender_oiio icrender_mpi)
+      if(TARGET ${module})
+        file(RELATIVE_PATH target ${dir} ${CMAKE_BINARY_DIR}/lib${module}.so)
+        file(CREATE_LINK ${target} ${dir}/lib${module}.so SYMBOLIC)
+      endif()
+    endforeach()
+  endif()
+endfunction()
+icr_build_tree_folder(${CMAKE_BINARY_DIR})
+if(ICRENDER_BENCHMARKS)
+  icr_build_tree_folder(${CMAKE_BINARY_DIR}/perf)
+endif()
+if(ICRENDER_TESTS)
+  icr_build_tree_folder(${CMAKE_BINARY_DIR}/tests)
+endif()
+
+# Installing (cmake --install build --prefix P, or the Debian package below): bin/icrender, its
+# modules in lib/icrender/ (found from bin/ at run time), the READMEs in share/doc/icrender/ and
+# the viewer's page in share/icrender/viewer/ once the source tree has one. Nothing installed
+# names a path of the build machine (tests/install.sh checks).
+install(TARGETS icrender RUNTIME DESTINATION bin)
+install(TARGETS icrender_oiio LIBRARY DESTINATION lib/icrender)
+if(ICRENDER_MPI)
+  install(TARGETS icrender_mpi LIBRARY DESTINATION lib/icrender)
+endif()
+install(FILES README.md DESTINATION share/doc/icrender)
+install(FILES scenes/README.md DESTINATION share/doc/icrender/scenes)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/data/viewer)
+  install(DIRECTORY data/viewer/ DESTINATION share/icrender/viewer)
+endif()
+option(ICRENDER_INSTALL_PERF "Install the perf/ tools (icrender-compare, -lockstep, -raylimit) to bin/" OFF)
+if(ICRENDER_INSTALL_PERF)
+  if(NOT ICRENDER_BENCHMARKS)
+    message(FATAL_ERROR "ICRENDER_INSTALL_PERF needs ICRENDER_BENCHMARKS")
+  endif()
+  install(TARGETS icrender-compare icrender-lockstep icrender-raylimit RUNTIME DESTINATION bin)
+endif()
+
+# The Debian package (cpack -G DEB in the build folder): its Depends are computed by
+# dpkg-shlibdeps from every ELF file in it, the modules in lib/icrender/ included.
+set(CPACK_PACKAGE_NAME icrender)
+set(CPACK_PACKAGE_VENDOR icrender)
+set(CPACK_PACKAGE_CONTACT "icrender developers <icrender@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "global-illumination renderer built around a shared irradiance cache")
+set(CPACK_PACKAGE_INSTALL_DIRECTORY icrender)
+set(CPACK_STRIP_FILES ON)
+set(CPACK_GENERATOR DEB)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "openmpi-bin, ffmpeg")  # mpirun; --video
+include(CPack)

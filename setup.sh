@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # setup.sh: installs what icrender needs (Debian packages, only those missing), configures and
-# builds it in build/ (Release).
+# builds it in build/ (Release). dpkg-dev and file are for the Debian package (cpack -G DEB:
+# dpkg-shlibdeps computes its Depends).
 #
 #   ./setup.sh [--extras] [extra cmake arguments]
 #
@@ -13,7 +14,7 @@ cd "$(dirname "$0")"
 
 packages=(cmake g++ make pkg-config libtbb-dev libembree-dev libopenimageio-dev openimageio-tools
           libtinyobjloader-dev nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev libjemalloc-dev
-          openmpi-bin libopenmpi-dev)
+          openmpi-bin libopenmpi-dev dpkg-dev file)
 extras=(ffmpeg python3-matplotlib linux-perf povray)
 cmake_args=()
 for arg in "$@"; do

@@ -43,3 +43,10 @@ if(ICRENDER_MPI)
   target_compile_definitions(test_mpi PRIVATE ICRENDER_HAS_MPI)
   add_dependencies(test_mpi icrender_mpi)
 endif()
+# Installing: a temporary prefix, the build folder renamed meanwhile (tests/install.sh). Not in the
+# sanitizer builds (their runtimes record source paths) nor Debug (assert messages name files).
+if(NOT (ICRENDER_TSAN OR ICRENDER_ASAN OR ICRENDER_FUZZ) AND NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
+  add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(install PROPERTIES LABELS install RUN_SERIAL ON TIMEOUT 300
+                       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()

@@ -14,15 +14,24 @@
 #include "cache/octree.h"
 #include "cli/render_command.h"
 #include "core/error.h"
+#include "core/module.h"
 #include "render/cluster.h"
 
 namespace icr::cli {
 namespace {
 
+// The folders searched for the image and MPI modules, in order ("A, B").
+std::string module_folder_list() {
+  std::string list;
+  for (const auto& folder : module_folders()) list += (list.empty() ? "" : ", ") + folder.string();
+  return list.empty() ? "(the executable's folder is unknown)" : list;
+}
+
+// The version, the libraries it was built on, and where it looks for its modules.
 std::string version_line() {
   return std::string("icrender ") + ICRENDER_VERSION + " (Embree " + std::to_string(RTC_VERSION_MAJOR) + "." +
          std::to_string(RTC_VERSION_MINOR) + "." + std::to_string(RTC_VERSION_PATCH) + ", oneTBB " +
-         TBB_VERSION_STRING + ", OpenImageIO " + OIIO_VERSION_STRING + ")";
+         TBB_VERSION_STRING + ", OpenImageIO " + OIIO_VERSION_STRING + ")\nmodules: " + module_folder_list();
 }
 
 // One line per parse error. CLI11's own "simple" message adds a "Run with --help" line.

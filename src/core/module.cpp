@@ -5,28 +5,36 @@
 
 #include <dlfcn.h>
 
-#include <filesystem>
-#include <vector>
-
 namespace icr {
-namespace {
 namespace fs = std::filesystem;
 
-std::vector<fs::path> module_candidates(const char* file_name) {
-  std::vector<fs::path> out;
+fs::path executable_dir() {
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) out.push_back(exe.parent_path() / file_name);
-  out.push_back(fs::path(ICRENDER_MODULE_DIR) / file_name);
-  return out;
+  return ec ? fs::path() : exe.parent_path();
 }
 
+std::vector<fs::path> module_folders() {
+  const fs::path dir = executable_dir();
+  if (dir.empty()) return {};
+  return {dir, (dir.parent_path() / "lib" / "icrender").lexically_normal()};
+}
+
+namespace {
+
 fs::path find_module(const char* file_name) {
-  for (const fs::path& path : module_candidates(file_name)) {
+  for (const fs::path& folder : module_folders()) {
     std::error_code ec;
-    if (fs::is_regular_file(path, ec)) return path;
+    if (fs::is_regular_file(folder / file_name, ec)) return folder / file_name;
   }
   return {};
+}
+
+// "A nor B": the folders searched, for the message of a missing module.
+std::string folders_tried() {
+  std::string list;
+  for (const fs::path& folder : module_folders()) list += (list.empty() ? "" : " nor ") + folder.string();
+  return list.empty() ? "any folder (the executable's folder is unknown)" : list;
 }
 
 }  // namespace
@@ -36,7 +44,7 @@ bool module_available(const char* file_name) { return !find_module(file_name).em
 void* module_entry(const char* file_name, const char* symbol, const char* what, std::string& error) {
   const fs::path path = find_module(file_name);
   if (path.empty()) {
-    error = std::string(what) + " " + file_name + " was not found beside the executable nor in " + ICRENDER_MODULE_DIR;
+    error = std::string(what) + " " + file_name + " was not found in " + folders_tried();
     return nullptr;
   }
   void* module = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);  // never closed: lives as long as the process

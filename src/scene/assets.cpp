@@ -4,13 +4,31 @@
 #include "scene/assets.h"
 
 #include <cstdlib>
+#include <fstream>
 #include <optional>
 #include <sstream>
 
 #include "core/error.h"
+#include "core/module.h"
 
 namespace icr {
 namespace fs = std::filesystem;
+
+namespace {
+
+// The folders of icrender-assets.txt beside the executable (none when there is no such file).
+std::vector<fs::path> listed_folders() {
+  std::vector<fs::path> out;
+  const fs::path dir = executable_dir();
+  if (dir.empty()) return out;
+  std::ifstream list(dir / "icrender-assets.txt");
+  std::string line;
+  while (std::getline(list, line))
+    if (!line.empty()) out.emplace_back(line);
+  return out;
+}
+
+}  // namespace
 
 AssetPaths::AssetPaths(const std::vector<std::string>& extra) {
   for (const auto& dir : extra) folders_.emplace_back(dir);
@@ -20,8 +38,7 @@ AssetPaths::AssetPaths(const std::vector<std::string>& extra) {
     while (std::getline(list, dir, ':'))
       if (!dir.empty()) folders_.emplace_back(dir);
   }
-  folders_.emplace_back("../shared/scenes");
-  folders_.emplace_back(fs::path(ICRENDER_SOURCE_DIR) / ".." / "shared" / "scenes");
+  for (auto& dir : listed_folders()) folders_.push_back(std::move(dir));
 }
 
 namespace {

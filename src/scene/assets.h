@@ -1,9 +1,12 @@
 /*
  * assets.h: the asset search path. A relative path in a scene file resolves against the scene
  * file's folder first, then each folder given with --assets, then ICRENDER_ASSETS
- * (colon-separated), then the defaults ../shared/scenes (from the working directory and from
- * the source tree). An absolute path is used as given; when it names no file, the message says
- * why and suggests a tail of it that the search path finds.
+ * (colon-separated), then the folders listed in icrender-assets.txt beside the running
+ * executable (one a line, a relative one from the working directory), when that file exists:
+ * CMake writes it into the build folder (../shared/scenes from the working directory and beside
+ * the source tree) and never installs it, so an installed icrender holds no path of the build
+ * machine. An absolute path is used as given; when it names no file, the message
+ * says why and suggests a tail of it that the search path finds.
  */
 #pragma once
 #include <filesystem>
@@ -15,7 +18,7 @@ namespace icr {
 
 class AssetPaths {
  public:
-  // extra: folders from --assets, searched before the environment and the defaults.
+  // extra: folders from --assets, searched before the environment and icrender-assets.txt.
   explicit AssetPaths(const std::vector<std::string>& extra = {});
   // The first existing file for `relative`; throws InputError naming `referrer` and every
   // folder searched when none exists.
