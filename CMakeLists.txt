@@ -102,7 +102,7 @@ target_link_libraries(icrender_oiio PRIVATE icr_core PkgConfig::OIIO)
 set_target_properties(icrender_oiio PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 icr_part(scene DEPENDS core LIBS tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json
-  SOURCES src/scene/assets.cpp src/scene/camera.cpp src/scene/texture.cpp src/scene/mesh.cpp
+  SOURCES src/scene/assets.cpp src/scene/camera.cpp src/scene/texture.cpp src/scene/texture_loads.cpp src/scene/mesh.cpp
           src/scene/scene_desc.cpp src/scene/scene.cpp src/scene/bsdf.cpp)
 icr_part(accel DEPENDS core scene LIBS embree TBB::tbb SOURCES src/accel/accel.cpp src/accel/ray_log.cpp)
 icr_part(light DEPENDS core scene accel SOURCES src/light/lights.cpp src/light/emitter_groups.cpp)

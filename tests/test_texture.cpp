@@ -9,14 +9,22 @@
  *  - u and v wrap: u + 1 and u - 1 give the same, the edges u = 0 and v = 0 average the first
  *    and last column / row;
  *  - the coarse copy is the full image below kCoarseSide texels a side and its box filter above;
- *  - negative and non-finite texels load as 0; 8-bit images are sRGB-decoded.
+ *  - negative and non-finite texels load as 0; 8-bit images are sRGB-decoded;
+ *  - 8-bit files are stored as codes (1 or 3 bytes a texel) that decode, for each of the 256
+ *    codes, to exactly the float that reading the file as floats and sRGB-decoding gave (the
+ *    float storage's values), for colour and coverage; 16-bit and float files keep floats: 256
+ *    neighbouring 16-bit codes stay 256 distinct, increasing values.
  */
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <vector>
 
 #include "core/color.h"
+#include "core/image_codec.h"
 #include "film/image_io.h"
 #include "scene/texture.h"
 #include "support.h"
@@ -175,6 +183,103 @@ TEST(TextureLoad, EightBitImagesAreSrgbDecoded) {
   const Vec3 t = Texture::load(path, "test").bilinear(0.5f, 0.5f);
   for (int c = 0; c < 3; ++c) EXPECT_FLOAT_EQ(t[c], srgb_to_linear(float(codes[c]) / 255.0f)) << "channel " << c;
   EXPECT_NEAR(t[1], 0.2158605f, 1e-6f);  // code 128: ((128/255 + 0.055) / 1.055)^2.4, by IEC 61966-2-1
+}
+
+// What the float storage held for each of the 256 codes of an 8-bit file: the file read as
+// floats through the codec, then (colour) sRGB-decoded and clamped at 0, as texture.cpp did.
+std::vector<float> float_storage_values(const std::filesystem::path& path, bool srgb) {
+  std::string error;
+  const auto in = image_codec().open(path.string(), error);
+  EXPECT_TRUE(in) << error;
+  if (!in) return {};
+  std::vector<float> rgb(size_t(in->width()) * 3);
+  EXPECT_TRUE(in->read_rows(0, 1, 3, rgb.data())) << in->error();
+  std::vector<float> out(rgb.size());
+  for (size_t i = 0; i < rgb.size(); ++i) out[i] = srgb ? std::max(0.0f, srgb_to_linear(rgb[i])) : std::max(0.0f, rgb[i]);
+  return out;
+}
+
+TEST(TextureLoad, EveryEightBitCodeDecodesAsFloatStorageDid) {
+  // A 256 x 1 PNG: texel k holds codes (k, 255 - k, (k * 7) % 256).
+  constexpr int w = 256;
+  std::vector<float> rgb(3 * w);
+  std::vector<uint8_t> want_codes(3 * w);
+  for (int k = 0; k < w; ++k) {
+    const int codes[3] = {k, 255 - k, (k * 7) % 256};
+    for (int c = 0; c < 3; ++c) {
+      want_codes[size_t(3 * k + c)] = uint8_t(codes[c]);
+      rgb[size_t(3 * k + c)] = float(codes[c]) / 255.0f;
+    }
+  }
+  test::TempDir dir;
+  const auto path = dir.path() / "codes.png";
+  std::string error;
+  ASSERT_TRUE(image_codec().write_rgb(path.string(), w, 1, rgb.data(), true, error)) << error;
+  {  // The file holds exactly those codes.
+    const auto in = image_codec().open(path.string(), error);
+    ASSERT_TRUE(in) << error;
+    ASSERT_TRUE(in->eight_bit());
+    std::vector<uint8_t> codes(3 * w);
+    ASSERT_TRUE(in->read_rows_u8(0, 1, 0, 3, codes.data())) << in->error();
+    ASSERT_EQ(codes, want_codes);
+  }
+  for (const bool srgb : {true, false}) {
+    const auto values = srgb ? Texture::Values::color : Texture::Values::coverage;
+    const Texture tex = Texture::load(path, "test", values);
+    EXPECT_EQ(tex.texel_bytes(), srgb ? 3 : 1);
+    const std::vector<float> want = float_storage_values(path, srgb);
+    ASSERT_EQ(want.size(), size_t(3 * w));
+    std::vector<bool> seen(256, false);
+    for (int k = 0; k < w; ++k) {
+      const Vec3 got = tex.bilinear(u_of(float(k), w), 0.5f);
+      const std::string what = std::string(srgb ? "colour" : "coverage") + " texel " + std::to_string(k);
+      if (srgb) {
+        expect_vec_eq(got, Vec3(want[size_t(3 * k)], want[size_t(3 * k + 1)], want[size_t(3 * k + 2)]), what);
+      } else {
+        expect_vec_eq(got, Vec3(want[size_t(3 * k)]), what);  // coverage: the first channel, as stored
+      }
+      seen[size_t(k)] = true;
+    }
+    EXPECT_EQ(std::count(seen.begin(), seen.end(), true), 256) << "every code is checked";
+  }
+}
+
+TEST(TextureLoad, SixteenBitAndFloatFilesKeepTheirPrecision) {
+  // A 16-bit PPM (maxval 65535) of 256 grey texels with neighbouring codes 30000 .. 30255: at 8
+  // bits they would fall onto 2 codes; kept as floats they stay 256 distinct, increasing values.
+  constexpr int w = 256, first = 30000;
+  test::TempDir dir;
+  const auto path = dir.path() / "deep.ppm";
+  {
+    std::FILE* f = std::fopen(path.string().c_str(), "wb");
+    ASSERT_TRUE(f);
+    std::fprintf(f, "P6\n%d 1\n65535\n", w);
+    for (int k = 0; k < w; ++k)
+      for (int c = 0; c < 3; ++c) {
+        const int code = first + k;
+        std::fputc(code >> 8, f);
+        std::fputc(code & 255, f);
+      }
+    std::fclose(f);
+  }
+  const Texture tex = Texture::load(path, "test");
+  EXPECT_EQ(tex.texel_bytes(), int(sizeof(Vec3)));
+  float previous = -1;
+  for (int k = 0; k < w; ++k) {
+    const float got = tex.bilinear(u_of(float(k), w), 0.5f).x;
+    const float want = srgb_to_linear(float(first + k) / 65535.0f);
+    EXPECT_NEAR(got, want, 1e-6f * want) << "texel " << k;
+    EXPECT_GT(got, previous) << "texel " << k << " is above texel " << k - 1;
+    previous = got;
+  }
+  // A float file: values no 8-bit code holds come back exactly.
+  Film film(2, 1);
+  film.at(0, 0) = Vec3(0.1234567f, 3.5f, 1e-5f);
+  film.at(1, 0) = Vec3(0.5f);
+  write_image(dir.path() / "float.exr", film);
+  const Texture exr = Texture::load(dir.path() / "float.exr", "test");
+  EXPECT_EQ(exr.texel_bytes(), int(sizeof(Vec3)));
+  expect_vec_eq(exr.bilinear(0.25f, 0.5f), film.at(0, 0), "float texel");
 }
 
 TEST(TextureLoad, MissingFileNamesThePathAndReferrer) {

@@ -221,6 +221,7 @@ int run_render(const Options& o, Cluster& cluster) {
   const bool reports = cluster.root() && !o.quiet;
   RenderStats stats;
   stats.load_s = seconds_since(t0);
+  stats.load = scene.report.times;
   if (reports) print_load_notes(scene);
   if (cluster.root())
     for (const auto& w : scene.report.warnings) warn(o, stats, w);

@@ -17,6 +17,8 @@
  * the paths tried.
  */
 #pragma once
+#include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -34,14 +36,18 @@ class ImageReader {
   virtual int channels() const = 0;
   virtual int depth() const = 0;              // 1 for 2D images
   virtual bool integer_encoded() const = 0;   // 8- or 16-bit integers: sRGB-encoded by convention
+  virtual bool eight_bit() const = 0;         // every channel stored as 8-bit codes
   // Rows [y0, y1) of the first `channels` channels as floats; false with error() on failure.
   virtual bool read_rows(int y0, int y1, int channels, float* out) = 0;
+  // Rows [y0, y1) of channels [first, first + channels) as 8-bit codes, as stored (for
+  // eight_bit() files); false with error() on failure.
+  virtual bool read_rows_u8(int y0, int y1, int first, int channels, uint8_t* out) = 0;
   virtual std::string error() const = 0;
 };
 
 // The module's interface (a table of functions, versioned: a stale module is refused).
 struct ImageCodec {
-  static constexpr int kVersion = 1;
+  static constexpr int kVersion = 2;
   int version = kVersion;
   // Null with `error` set when the file cannot be opened as an image.
   std::unique_ptr<ImageReader> (*open)(const std::string& path, std::string& error) = nullptr;
@@ -49,6 +55,9 @@ struct ImageCodec {
   // `eight_bit`, else as floats; the format follows the file name's extension.
   bool (*write_rgb)(const std::string& path, int width, int height, const float* rgb, bool eight_bit,
                     std::string& error) = nullptr;
+  // The floats that read_rows gives for 8-bit codes (`n` of them): the library's own conversion,
+  // so that tables built from it decode 8-bit texels to exactly what reading floats gave.
+  void (*codes_to_float)(const uint8_t* codes, float* out, size_t n) = nullptr;
 };
 
 // The codec, loading the module on the first call (thread-safe; later calls are free).

@@ -22,9 +22,20 @@ class OiioReader final : public ImageReader {
   bool integer_encoded() const override {
     return spec_.format.basetype == OIIO::TypeDesc::UINT8 || spec_.format.basetype == OIIO::TypeDesc::UINT16;
   }
+  bool eight_bit() const override {
+    if (spec_.channelformats.empty()) return spec_.format.basetype == OIIO::TypeDesc::UINT8;
+    for (const auto& f : spec_.channelformats)
+      if (f.basetype != OIIO::TypeDesc::UINT8) return false;
+    return true;
+  }
   bool read_rows(int y0, int y1, int channels, float* out) override {
     QuietStderr quiet;  // libpng prints to stderr as well as reporting through OpenImageIO
     return input_->read_scanlines(0, 0, spec_.y + y0, spec_.y + y1, 0, 0, channels, OIIO::TypeDesc::FLOAT, out);
+  }
+  bool read_rows_u8(int y0, int y1, int first, int channels, uint8_t* out) override {
+    QuietStderr quiet;
+    return input_->read_scanlines(0, 0, spec_.y + y0, spec_.y + y1, 0, first, first + channels, OIIO::TypeDesc::UINT8,
+                                  out);
   }
   std::string error() const override { return input_->geterror(); }
 
@@ -57,10 +68,15 @@ bool write_rgb(const std::string& path, int width, int height, const float* rgb,
   return false;
 }
 
+void codes_to_float(const uint8_t* codes, float* out, size_t n) {
+  OIIO::convert_pixel_values(OIIO::TypeDesc::UINT8, codes, OIIO::TypeDesc::FLOAT, out, int(n));
+}
+
 const ImageCodec kCodec = [] {
   ImageCodec c;
   c.open = open_image;
   c.write_rgb = write_rgb;
+  c.codes_to_float = codes_to_float;
   return c;
 }();
 

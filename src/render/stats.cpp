@@ -13,6 +13,7 @@ namespace icr {
 void add_frame(RenderStats& run, const RenderStats& frame) {
   RenderStats merged = frame;
   merged.load_s = run.load_s;
+  merged.load = run.load;
   merged.module_wait_s = run.module_wait_s;
   merged.render_alone = run.render_alone;
   merged.write_s = run.write_s;
@@ -47,7 +48,8 @@ nlohmann::json stats_to_json(const RenderStats& s) {
                 {"camera_samples", s.totals.camera_samples},
                 {"mean_spp", pixels > 0 ? double(s.totals.camera_samples) / pixels : 0.0}};
   j["render_s"] = s.render_s;
-  j["phases"] = {{"load_s", s.load_s}, {"accel_s", s.accel_s}, {"overture_s", s.overture_s},
+  j["phases"] = {{"load_s", s.load_s}, {"load_meshes_s", s.load.meshes_s}, {"load_textures_s", s.load.textures_wait_s},
+                 {"texture_decode_s", s.load.texture_decode_s}, {"accel_s", s.accel_s}, {"overture_s", s.overture_s},
                  {"render_s", s.render_s}, {"render_cpu_s", s.render_cpu_s}, {"write_s", s.write_s},
                  {"module_wait_s", s.module_wait_s}, {"render_alone", s.render_alone}};
   j["rays"] = {{"primary", r[int(RayKind::primary)]}, {"shadow", r[int(RayKind::shadow)]},

@@ -12,11 +12,13 @@
 #include "cache/cache.h"
 #include "gi/context.h"
 #include "render/cluster.h"
+#include "scene/scene.h"
 
 namespace icr {
 
 struct RenderStats {
   double load_s = 0, accel_s = 0, overture_s = 0, render_s = 0, write_s = 0;
+  LoadTimes load;              // load_s by phase (scene/scene.h)
   double module_wait_s = 0;    // waiting for the image module's load before the render
   bool render_alone = false;   // the render began after the module's load (render_command.cpp)
   double render_cpu_s = 0;     // process CPU seconds during render_s: render_cpu_s / render_s = cores kept busy

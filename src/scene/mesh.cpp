@@ -19,6 +19,7 @@
 
 #include "core/error.h"
 #include "scene/scene.h"
+#include "scene/texture_loads.h"
 
 namespace icr {
 namespace {
@@ -61,12 +62,17 @@ std::string describe_unsupported(const UnsupportedTerms& terms, const std::strin
   return text;
 }
 
-int load_texture_once(Scene& scene, std::map<std::string, int>& cache, const std::filesystem::path& file,
+// Textures of one OBJ: each file read once (per kind of values), decoded by `loads`.
+struct TextureCache {
+  TextureLoads& loads;
+  std::map<std::string, int> index;
+};
+
+int load_texture_once(Scene& scene, TextureCache& cache, const std::filesystem::path& file,
                       const std::string& referrer, Texture::Values values = Texture::Values::color) {
   const auto key = file.string() + (values == Texture::Values::coverage ? "\n(coverage)" : "");
-  if (auto it = cache.find(key); it != cache.end()) return it->second;
-  scene.textures.push_back(Texture::load(file, referrer, values));
-  return cache[key] = int(scene.textures.size() - 1);
+  if (auto it = cache.index.find(key); it != cache.index.end()) return it->second;
+  return cache.index[key] = cache.loads.add(scene, file, referrer, values);
 }
 
 bool finite3(const float* v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
@@ -254,7 +260,7 @@ struct MaterialRange {
 
 // A material's map_Kd, resolved against the OBJ's folder and read once per OBJ; -1 without one,
 // and -1 for one that names no file, which is added to `missing`.
-int kd_texture(Scene& scene, std::map<std::string, int>& cache, const MeshDesc& mesh, const tinyobj::material_t& m,
+int kd_texture(Scene& scene, TextureCache& cache, const MeshDesc& mesh, const tinyobj::material_t& m,
                const std::string& obj, std::vector<MissingTexture>& missing) {
   if (m.diffuse_texname.empty()) return -1;
   const auto file = mesh.path.parent_path() / m.diffuse_texname;
@@ -267,7 +273,7 @@ int kd_texture(Scene& scene, std::map<std::string, int>& cache, const MeshDesc& 
 }
 
 // A material's map_d as a coverage texture, like kd_texture.
-int alpha_texture(Scene& scene, std::map<std::string, int>& cache, const MeshDesc& mesh, const tinyobj::material_t& m,
+int alpha_texture(Scene& scene, TextureCache& cache, const MeshDesc& mesh, const tinyobj::material_t& m,
                   const std::string& obj, std::vector<MissingTexture>& missing) {
   if (m.alpha_texname.empty()) return -1;
   const auto file = mesh.path.parent_path() / m.alpha_texname;
@@ -340,13 +346,13 @@ void warn_adjustments(Scene& scene, const Adjustments& adjusted, const std::stri
 // fallback material.
 MaterialRange append_materials(Scene& scene, const MeshDesc& mesh, const std::vector<tinyobj::material_t>& materials,
                                const std::string& obj, const MtlTermsWritten& written,
-                               std::vector<MissingTexture>& missing) {
+                               std::vector<MissingTexture>& missing, TextureLoads& loads) {
   MaterialRange range;
   range.base = uint32_t(scene.materials.size());
   range.count = materials.size();
   UnsupportedTerms unsupported;
   Adjustments adjusted;
-  std::map<std::string, int> texture_cache;
+  TextureCache texture_cache{loads, {}};
   for (const auto& m : materials) {
     Material mat;
     mat.name = m.name;
@@ -468,18 +474,20 @@ void append_faces(Scene& scene, const MeshDesc& mesh, const tinyobj::ObjReader& 
 
 }  // namespace
 
-void append_obj(Scene& scene, const MeshDesc& mesh, std::vector<MissingTexture>& missing) {
+void append_obj(Scene& scene, const MeshDesc& mesh, std::vector<MissingTexture>& missing, TextureLoads& textures) {
   const std::string obj = mesh.path.string();
   MtlTermsWritten written;
   const tinyobj::ObjReader reader = read_obj(mesh, obj, written);
-  const MaterialRange materials = append_materials(scene, mesh, reader.GetMaterials(), obj, written, missing);
+  const MaterialRange materials = append_materials(scene, mesh, reader.GetMaterials(), obj, written, missing, textures);
   const uint32_t vertex_base = append_positions(scene, mesh, reader.GetAttrib(), obj);
   append_faces(scene, mesh, reader, vertex_base, materials, obj);
 }
 
 void append_obj(Scene& scene, const MeshDesc& mesh) {
   std::vector<MissingTexture> missing;
-  append_obj(scene, mesh, missing);
+  TextureLoads textures;
+  append_obj(scene, mesh, missing, textures);
+  textures.finish(scene);
   if (!missing.empty()) fail_missing_textures(missing);
 }
 

@@ -5,9 +5,11 @@
 
 #include <algorithm>
 
+#include "core/clock.h"
 #include "core/error.h"
 #include "core/format.h"
 #include "core/hash.h"
+#include "scene/texture_loads.h"
 
 namespace icr {
 namespace {
@@ -129,7 +131,11 @@ Vec3 Scene::shading_normal(size_t tri, float b1, float b2) const {
 Scene load_scene(const SceneDesc& desc) {
   Scene scene;
   std::vector<MissingTexture> missing;  // of every mesh, named in one message
-  for (const auto& mesh : desc.meshes) append_obj(scene, mesh, missing);
+  TextureLoads textures;
+  const auto start = Clock::now();
+  for (const auto& mesh : desc.meshes) append_obj(scene, mesh, missing, textures);
+  scene.report.times.meshes_s = seconds_since(start);
+  textures.finish(scene);
   if (!missing.empty()) fail_missing_textures(missing);
   const size_t mesh_vertices = scene.positions.size();
   for (size_t i = 0; i < desc.quad_lights.size(); ++i) append_quad_light(scene, desc.quad_lights[i], i);

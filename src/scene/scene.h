@@ -36,7 +36,15 @@ struct Material {
   bool cutout() const { return alpha < 1 || alpha_texture >= 0; }
 };
 
+// Wall seconds of the load's phases (load_scene): the meshes (OBJ and MTL parsing and their
+// conversion; textures decode meanwhile), the wait for textures after them, and the texture
+// tasks' decoding seconds summed (CPU-like: over the tasks, which run in parallel).
+struct LoadTimes {
+  double meshes_s = 0, textures_wait_s = 0, texture_decode_s = 0;
+};
+
 struct LoadReport {
+  LoadTimes times;
   size_t degenerate_skipped = 0;          // zero-area or degenerate triangles dropped at load
   // MTL terms seen and ignored, one entry per OBJ that has some, naming the materials that use
   // them (up to 3 a term): "m.obj: Ks (materials 'chrome', 'glass'), d (material 'glass')".
@@ -90,9 +98,11 @@ struct MissingTexture {
   std::string material;
 };
 
-// Appends one OBJ (with its MTL and textures) to `scene` (mesh.cpp). A texture that names no
-// file is added to `missing` (its material keeps Kd) instead of stopping the load.
-void append_obj(Scene& scene, const MeshDesc& mesh, std::vector<MissingTexture>& missing);
+class TextureLoads;
+// Appends one OBJ (with its MTL) to `scene` (mesh.cpp), its textures decoding in `textures`
+// (scene.textures holds them once textures.finish() returns). A texture that names no file is
+// added to `missing` (its material keeps Kd) instead of stopping the load.
+void append_obj(Scene& scene, const MeshDesc& mesh, std::vector<MissingTexture>& missing, TextureLoads& textures);
 // Same, throwing InputError that names every missing texture of the OBJ.
 void append_obj(Scene& scene, const MeshDesc& mesh);
 // Throws InputError naming the missing textures, grouped by OBJ: "OBJ: 2 textures not found

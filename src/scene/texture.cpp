@@ -3,6 +3,7 @@
  */
 #include "scene/texture.h"
 
+#include <algorithm>
 #include <memory>
 
 #include "core/color.h"
@@ -15,6 +16,21 @@ namespace {
 constexpr int kMaxTextureSide = 16384;
 constexpr size_t kMaxTexels = size_t(1) << 26;  // 8192 x 8192: 768 MiB as linear RGB floats
 constexpr int kStripRows = 64;
+
+// The linear values of the 256 codes: through the codec's conversion to float (what reading
+// floats gave), then sRGB-decoded for colour. Built once, on the first 8-bit texture.
+const std::array<float, 256>& code_table(const ImageCodec& codec, bool srgb) {
+  static const auto tables = [&codec] {
+    std::array<uint8_t, 256> codes;
+    for (int i = 0; i < 256; ++i) codes[size_t(i)] = uint8_t(i);
+    std::array<std::array<float, 256>, 2> t;  // [0]: as stored, [1]: sRGB-decoded
+    codec.codes_to_float(codes.data(), t[0].data(), codes.size());
+    for (size_t i = 0; i < 256; ++i) t[1][i] = std::max(0.0f, srgb_to_linear(t[0][i]));
+    return t;
+  }();  // C++ statics: one thread builds, others wait
+  return tables[srgb ? 1 : 0];
+}
+
 }  // namespace
 
 Texture Texture::load(const std::filesystem::path& path, const std::string& referrer, Values values) {
@@ -32,10 +48,27 @@ Texture Texture::load(const std::filesystem::path& path, const std::string& refe
   const bool coverage = values == Values::coverage;
   const bool has_alpha = input->channels() == 2 || input->channels() >= 4;
   const int channels = coverage ? (has_alpha ? std::min(input->channels(), 4) : 1) : std::min(input->channels(), 3);
-  const bool encoded = input->integer_encoded() && !coverage;
   Texture tex;
   tex.full_.width = width;
   tex.full_.height = height;
+  if (input->eight_bit()) {
+    tex.full_.code_channels = coverage || channels < 3 ? 1 : 3;
+    const int first = coverage ? channels - 1 : 0;  // coverage: the alpha channel, or the only one
+    tex.full_.table = &code_table(codec, !coverage);
+    const size_t row_bytes = size_t(width) * size_t(tex.full_.code_channels);
+    // Pages are touched only as rows are decoded into them, so a file with too little data
+    // fails having touched no more than it held.
+    auto codes = std::make_shared<CodeBuffer>(row_bytes * size_t(height));
+    for (int y0 = 0; y0 < height; y0 += kStripRows) {
+      const int y1 = std::min(height, y0 + kStripRows);
+      if (!input->read_rows_u8(y0, y1, first, tex.full_.code_channels, codes->data + size_t(y0) * row_bytes))
+        fail(referrer + ": cannot decode texture " + name + ": " + input->error());
+    }
+    tex.full_.codes = std::move(codes);
+    tex.coarse_ = tex.full_.box_filtered(kCoarseSide);
+    return tex;
+  }
+  const bool encoded = input->integer_encoded() && !coverage;
   // In strips, so a file with too little data fails before the full allocation.
   std::vector<float> raw;
   for (int y0 = 0; y0 < height; y0 += kStripRows) {

@@ -1,0 +1,44 @@
+/*
+ * texture_loads.cpp: see texture_loads.h.
+ */
+#include "scene/texture_loads.h"
+
+#include "core/clock.h"
+
+namespace icr {
+
+int TextureLoads::add(Scene& scene, const std::filesystem::path& file, const std::string& referrer,
+                      Texture::Values values) {
+  scene.textures.emplace_back();
+  Slot& slot = slots_.emplace_back();
+  slot.index = int(scene.textures.size() - 1);
+  tasks_.run([&slot, file, referrer, values] {
+    const auto start = Clock::now();
+    try {
+      slot.texture = Texture::load(file, referrer, values);
+    } catch (...) {
+      slot.error = std::current_exception();
+    }
+    slot.seconds = seconds_since(start);
+  });
+  return slot.index;
+}
+
+void TextureLoads::finish(Scene& scene) {
+  const auto start = Clock::now();
+  tasks_.wait();
+  scene.report.times.textures_wait_s += seconds_since(start);
+  for (Slot& slot : slots_) {
+    if (slot.error) std::rethrow_exception(slot.error);
+    scene.report.times.texture_decode_s += slot.seconds;
+    scene.textures[size_t(slot.index)] = std::move(slot.texture);
+  }
+  slots_.clear();
+}
+
+TextureLoads::~TextureLoads() {
+  tasks_.cancel();
+  tasks_.wait();
+}
+
+}  // namespace icr
