@@ -3,6 +3,7 @@
  */
 #include "accel/accel.h"
 
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -51,7 +52,7 @@ Accel::Accel(const Scene& scene) {
   if (!device_) throw std::runtime_error("Embree: cannot create a device");
   rtcSetDeviceErrorFunction(device_, record_error, &errors_);
   rtc_scene_ = rtcNewScene(device_);
-  rtcSetSceneBuildQuality(rtc_scene_, RTC_BUILD_QUALITY_HIGH);
+  rtcSetSceneBuildQuality(rtc_scene_, getenv("BVHQ") && getenv("BVHQ")[0] == 'm' ? RTC_BUILD_QUALITY_MEDIUM : RTC_BUILD_QUALITY_HIGH);
   RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
   auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
                                                                3 * sizeof(float), scene.positions.size()));

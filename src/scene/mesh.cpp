@@ -77,8 +77,9 @@ int load_texture_once(Scene& scene, TextureCache& cache, const std::filesystem::
 
 bool finite3(const float* v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
 
-// Whitespace-separated tokens of one line, without a trailing comment.
-void tokens_of(std::string_view line, std::vector<std::string>& tokens) {
+// Whitespace-separated tokens of one line, without a trailing comment: views into the text,
+// so a line costs no allocation.
+void tokens_of(std::string_view line, std::vector<std::string_view>& tokens) {
   tokens.clear();
   line = line.substr(0, line.find('#'));
   auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; };
@@ -86,7 +87,7 @@ void tokens_of(std::string_view line, std::vector<std::string>& tokens) {
     while (i < line.size() && blank(line[i])) ++i;
     size_t j = i;
     while (j < line.size() && !blank(line[j])) ++j;
-    if (j > i) tokens.emplace_back(line.substr(i, j - i));
+    if (j > i) tokens.push_back(line.substr(i, j - i));
     i = j;
   }
 }
@@ -94,7 +95,7 @@ void tokens_of(std::string_view line, std::vector<std::string>& tokens) {
 // Calls `each(line_number, tokens)` for every line of `text`.
 template <class F>
 void for_each_line(const std::string& text, F&& each) {
-  std::vector<std::string> tokens;
+  std::vector<std::string_view> tokens;
   size_t number = 0;
   for (size_t begin = 0; begin < text.size();) {
     size_t end = text.find('\n', begin);
@@ -105,17 +106,24 @@ void for_each_line(const std::string& text, F&& each) {
   }
 }
 
-// The whole token as a number, or nullopt. Accepts "nan" and "inf" (so they can be named).
-std::optional<double> parse_number(const std::string& token) {
-  const char* begin = token.c_str();
+// The whole token as a number, or nullopt. Accepts "nan" and "inf" (so they can be named), a
+// leading '+', and reads overflow as inf (reported as not finite), as strtod does.
+std::optional<double> parse_number(std::string_view token) {
+  const std::string_view digits = !token.empty() && token[0] == '+' ? token.substr(1) : token;
+  if (digits.empty() || digits[0] == '+' || digits[0] == '-' && token.size() != digits.size()) return std::nullopt;
+  double v = 0;
+  const auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), v);
+  if (ec == std::errc()) return ptr == digits.data() + digits.size() ? std::optional<double>(v) : std::nullopt;
+  if (ec != std::errc::result_out_of_range) return std::nullopt;
+  const std::string copy(token);  // out of range: strtod says whether it overflows or underflows
   char* end = nullptr;
-  const double v = std::strtod(begin, &end);  // overflow gives inf: reported as not finite
-  if (end == begin || *end != '\0') return std::nullopt;
+  v = std::strtod(copy.c_str(), &end);
+  if (end != copy.c_str() + copy.size()) return std::nullopt;
   return v;
 }
 
-std::optional<long long> parse_index(const std::string& token) {
-  const std::string head = token.substr(0, token.find('/'));
+std::optional<long long> parse_index(std::string_view token) {
+  const std::string_view head = token.substr(0, token.find('/'));
   long long v = 0;
   const auto [ptr, ec] = std::from_chars(head.data(), head.data() + head.size(), v);
   if (ec != std::errc() || ptr != head.data() + head.size()) return std::nullopt;
@@ -151,27 +159,27 @@ void precheck_mtl(const std::filesystem::path& file, MtlTermsWritten& written) {
   if (std::filesystem::is_directory(file, ec)) fail(file.string() + ": material library is a folder");
   if (!std::filesystem::is_regular_file(file, ec)) return;  // tinyobjloader reports it missing
   std::string material;
-  for_each_line(read_text(file, "material library"), [&](size_t number, const std::vector<std::string>& t) {
+  for_each_line(read_text(file, "material library"), [&](size_t number, const std::vector<std::string_view>& t) {
     if (t.empty()) return;
     if (t[0] == "newmtl") {
-      material = t.size() > 1 ? t[1] : "";
+      material = t.size() > 1 ? std::string(t[1]) : "";
       return;
     }
     const bool triple = t[0] == "Kd" || t[0] == "Ke";
     const bool one_or_three = t[0] == "Ks" || t[0] == "Tf";
     const bool single = t[0] == "Ns" || t[0] == "Ni" || t[0] == "d" || t[0] == "Tr" || t[0] == "illum";
     if (!triple && !one_or_three && !single) return;
-    const std::string where = file.string() + ": line " + std::to_string(number) + ": " + t[0];
+    const std::string where = file.string() + ": line " + std::to_string(number) + ": " + std::string(t[0]);
     const std::string of = " (material '" + material + "')";
     if (triple && t.size() != 4) fail(where + ": expected 3 numbers" + of);
     if (one_or_three && t.size() != 2 && t.size() != 4) fail(where + ": expected 1 or 3 numbers" + of);
     if (single && t.size() != 2) fail(where + ": expected 1 number" + of);
     for (size_t i = 1; i < t.size(); ++i) {
       const auto v = parse_number(t[i]);
-      if (!v) fail(where + ": '" + t[i] + "' is not a number" + of);
-      if (!std::isfinite(*v)) fail(where + ": '" + t[i] + "' is not a finite number" + of);
-      if (t[0] == "Ni" && !(*v > 0)) fail(where + ": the index of refraction must be > 0, got " + t[i] + of);
-      if (t[0] == "Ns" && *v < 0) fail(where + ": the Phong exponent must be >= 0, got " + t[i] + of);
+      if (!v) fail(where + ": '" + std::string(t[i]) + "' is not a number" + of);
+      if (!std::isfinite(*v)) fail(where + ": '" + std::string(t[i]) + "' is not a finite number" + of);
+      if (t[0] == "Ni" && !(*v > 0)) fail(where + ": the index of refraction must be > 0, got " + std::string(t[i]) + of);
+      if (t[0] == "Ns" && *v < 0) fail(where + ": the Phong exponent must be >= 0, got " + std::string(t[i]) + of);
     }
     WrittenTerms& terms = written[material];
     if (t[0] == "Ni") terms.ni = true;
@@ -188,25 +196,25 @@ void precheck_obj(const std::filesystem::path& file, const std::string& obj, Mtl
   size_t vertices = 0, faces = 0;
   long long max_index = 0;
   size_t max_index_line = 0;
-  for_each_line(read_text(file, "OBJ file"), [&](size_t number, const std::vector<std::string>& t) {
+  for_each_line(read_text(file, "OBJ file"), [&](size_t number, const std::vector<std::string_view>& t) {
     if (t.empty()) return;
     auto where = [&] { return obj + ": line " + std::to_string(number); };
     if (t[0] == "v") {
       if (t.size() < 4) fail(where() + ": a vertex needs 3 coordinates");
       for (size_t i = 1; i < t.size(); ++i) {
         const auto v = parse_number(t[i]);
-        if (!v) fail(where() + ": vertex coordinate '" + t[i] + "' is not a number");
-        if (!std::isfinite(*v)) fail(where() + ": vertex coordinate '" + t[i] + "' is not a finite number");
-        if (std::fabs(*v) > 1e30) fail(where() + ": vertex coordinate '" + t[i] + "' is out of range");
+        if (!v) fail(where() + ": vertex coordinate '" + std::string(t[i]) + "' is not a number");
+        if (!std::isfinite(*v)) fail(where() + ": vertex coordinate '" + std::string(t[i]) + "' is not a finite number");
+        if (std::fabs(*v) > 1e30) fail(where() + ": vertex coordinate '" + std::string(t[i]) + "' is out of range");
       }
       ++vertices;
     } else if (t[0] == "f") {
       if (t.size() < 4) fail(where() + ": a face needs at least 3 vertices");
       for (size_t i = 1; i < t.size(); ++i) {
         const auto index = parse_index(t[i]);
-        if (!index || *index == 0) fail(where() + ": bad face vertex '" + t[i] + "'");
+        if (!index || *index == 0) fail(where() + ": bad face vertex '" + std::string(t[i]) + "'");
         if (*index < 0 && -*index > (long long)vertices)
-          fail(where() + ": face vertex " + t[i] + " reaches before the first vertex (" + std::to_string(vertices) +
+          fail(where() + ": face vertex " + std::string(t[i]) + " reaches before the first vertex (" + std::to_string(vertices) +
                " defined so far)");
         if (*index > max_index) max_index = *index, max_index_line = number;
       }
