@@ -3,7 +3,6 @@
  */
 #include "accel/accel.h"
 
-#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -12,6 +11,12 @@
 
 namespace icr {
 namespace {
+
+// Embree's high-quality build (spatial splits) takes 2 to 3 times the medium one's time. Below
+// this many triangles it is cheap and its tree traces faster (much faster on scenes of long thin
+// triangles); above it, the build's extra seconds outweigh what its tree saves at the ray counts
+// of the renders here (perf/results/load.md).
+constexpr size_t kHighQualityMaxTriangles = 200000;
 
 bool valid_direction(Vec3 d) { return is_finite(d) && dot(d, d) > 1e-20f; }
 
@@ -52,7 +57,8 @@ Accel::Accel(const Scene& scene) {
   if (!device_) throw std::runtime_error("Embree: cannot create a device");
   rtcSetDeviceErrorFunction(device_, record_error, &errors_);
   rtc_scene_ = rtcNewScene(device_);
-  rtcSetSceneBuildQuality(rtc_scene_, getenv("BVHQ") && getenv("BVHQ")[0] == 'm' ? RTC_BUILD_QUALITY_MEDIUM : RTC_BUILD_QUALITY_HIGH);
+  rtcSetSceneBuildQuality(rtc_scene_, scene.triangle_count() <= kHighQualityMaxTriangles ? RTC_BUILD_QUALITY_HIGH
+                                                                                       : RTC_BUILD_QUALITY_MEDIUM);
   RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
   auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
                                                                3 * sizeof(float), scene.positions.size()));
