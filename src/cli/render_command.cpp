@@ -30,6 +30,7 @@
 #include "render/renderer.h"
 #include "render/stats.h"
 #include "scene/assets.h"
+#include "scene/texture_loads.h"
 
 namespace icr::cli {
 namespace {
@@ -202,6 +203,7 @@ int run_render(const Options& o, Cluster& cluster) {
   SceneDesc desc;
   Scene scene;
   std::optional<ImageCodecPreload> image_module;
+  TextureLoads textures;  // they decode while the meshes load and the acceleration structure builds
   try {
     if (cluster.root()) check_output_files(o);  // only rank 0 writes
     variant = with_context("--cache:", [&] { return parse_cache_variant(o.cache); });
@@ -213,23 +215,20 @@ int run_render(const Options& o, Cluster& cluster) {
     // another rank loads the module when a texture needs it (scene/texture.cpp), and not at all
     // for a scene without textures (its load is 0.45 s of CPU that the ranks' cores share).
     if (cluster.root()) image_module.emplace();
-    scene = load_scene(desc);
+    scene = load_scene(desc, textures);
   } catch (...) {
     setup_error = std::current_exception();
   }
   settle(cluster, setup_error);
   const bool reports = cluster.root() && !o.quiet;
   RenderStats stats;
-  stats.load_s = seconds_since(t0);
-  stats.load = scene.report.times;
-  if (reports) print_load_notes(scene);
-  if (cluster.root())
-    for (const auto& w : scene.report.warnings) warn(o, stats, w);
+  stats.load_s = seconds_since(t0);  // the scene file and meshes; the wait for textures after the set-up below is added to it
 
   std::optional<Renderer> renderer_slot;
   const uint64_t fingerprint = scene_fingerprint(scene);
   try {
     renderer_slot.emplace(scene, desc, render_options(o, variant, cluster));  // runs its frames in an arena of thread_count()
+    textures.finish(scene);
     if (!o.cache_in.empty()) {
       const uint64_t loaded =
           with_context("--cache-in", [&] { return load_cache(o.cache_in, *renderer_slot->cache(), fingerprint); });
@@ -239,6 +238,11 @@ int run_render(const Options& o, Cluster& cluster) {
     setup_error = std::current_exception();
   }
   settle(cluster, setup_error);
+  stats.load_s += scene.report.times.textures_wait_s;
+  stats.load = scene.report.times;
+  if (reports) print_load_notes(scene);
+  if (cluster.root())
+    for (const auto& w : scene.report.warnings) warn(o, stats, w);
   Renderer& renderer = *renderer_slot;
   if (cluster.root() && renderer.lights().empty()) warn(o, stats, "the scene has no light; the image will be black");
 

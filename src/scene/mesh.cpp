@@ -110,7 +110,7 @@ void for_each_line(const std::string& text, F&& each) {
 // leading '+', and reads overflow as inf (reported as not finite), as strtod does.
 std::optional<double> parse_number(std::string_view token) {
   const std::string_view digits = !token.empty() && token[0] == '+' ? token.substr(1) : token;
-  if (digits.empty() || digits[0] == '+' || digits[0] == '-' && token.size() != digits.size()) return std::nullopt;
+  if (digits.empty() || digits[0] == '+' || (digits[0] == '-' && token.size() != digits.size())) return std::nullopt;
   double v = 0;
   const auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), v);
   if (ec == std::errc()) return ptr == digits.data() + digits.size() ? std::optional<double>(v) : std::nullopt;

@@ -128,20 +128,23 @@ Vec3 Scene::shading_normal(size_t tri, float b1, float b2) const {
   return len > 1e-6f ? s / len : geometric_normal(tri);
 }
 
-Scene load_scene(const SceneDesc& desc) {
+Scene load_scene(const SceneDesc& desc, TextureLoads& textures) {
   Scene scene;
-  std::vector<MissingTexture> missing;  // of every mesh, named in one message
-  TextureLoads textures;
   const auto start = Clock::now();
-  for (const auto& mesh : desc.meshes) append_obj(scene, mesh, missing, textures);
+  for (const auto& mesh : desc.meshes) append_obj(scene, mesh, textures.missing, textures);
   scene.report.times.meshes_s = seconds_since(start);
-  textures.finish(scene);
-  if (!missing.empty()) fail_missing_textures(missing);
   const size_t mesh_vertices = scene.positions.size();
   for (size_t i = 0; i < desc.quad_lights.size(); ++i) append_quad_light(scene, desc.quad_lights[i], i);
   if (scene.triangle_count() == 0) fail(desc.file.string() + ": the scene has no triangles (every mesh is empty)");
   const std::vector<std::string> lights = light_warnings(desc, scene, mesh_vertices);
   scene.report.warnings.insert(scene.report.warnings.end(), lights.begin(), lights.end());
+  return scene;
+}
+
+Scene load_scene(const SceneDesc& desc) {
+  TextureLoads textures;
+  Scene scene = load_scene(desc, textures);
+  textures.finish(scene);
   return scene;
 }
 

@@ -12,21 +12,24 @@ int TextureLoads::add(Scene& scene, const std::filesystem::path& file, const std
   scene.textures.emplace_back();
   Slot& slot = slots_.emplace_back();
   slot.index = int(scene.textures.size() - 1);
-  tasks_.run([&slot, file, referrer, values] {
-    const auto start = Clock::now();
-    try {
-      slot.texture = Texture::load(file, referrer, values);
-    } catch (...) {
-      slot.error = std::current_exception();
-    }
-    slot.seconds = seconds_since(start);
+  arena_.execute([&] {
+    tasks_.run([&slot, file, referrer, values] {
+      const auto start = Clock::now();
+      try {
+        slot.texture = Texture::load(file, referrer, values);
+      } catch (...) {
+        slot.error = std::current_exception();
+      }
+      slot.seconds = seconds_since(start);
+    });
   });
   return slot.index;
 }
 
 void TextureLoads::finish(Scene& scene) {
+  finished_ = true;
   const auto start = Clock::now();
-  tasks_.wait();
+  arena_.execute([this] { tasks_.wait(); });
   scene.report.times.textures_wait_s += seconds_since(start);
   for (Slot& slot : slots_) {
     if (slot.error) std::rethrow_exception(slot.error);
@@ -34,11 +37,12 @@ void TextureLoads::finish(Scene& scene) {
     scene.textures[size_t(slot.index)] = std::move(slot.texture);
   }
   slots_.clear();
+  if (!missing.empty()) fail_missing_textures(missing);
 }
 
 TextureLoads::~TextureLoads() {
   tasks_.cancel();
-  tasks_.wait();
+  arena_.execute([this] { tasks_.wait(); });
 }
 
 }  // namespace icr
