@@ -36,9 +36,10 @@ struct Material {
   bool cutout() const { return alpha < 1 || alpha_texture >= 0; }
 };
 
-// Wall seconds of the load's phases (load_scene): the meshes (OBJ and MTL parsing and their
-// conversion; textures decode meanwhile), the wait for textures after them, and the texture
-// tasks' decoding seconds summed (CPU-like: over the tasks, which run in parallel).
+// Wall seconds of the load's phases: the meshes (OBJ and MTL parsing and their conversion;
+// textures decode meanwhile), the wait for textures after them (texture_loads.h), and the
+// texture tasks' decoding seconds summed over the tasks, which run in parallel (without their
+// wait for the image module).
 struct LoadTimes {
   double meshes_s = 0, textures_wait_s = 0, texture_decode_s = 0;
 };

@@ -4,6 +4,7 @@
 #include "scene/texture_loads.h"
 
 #include "core/clock.h"
+#include "core/image_codec.h"
 
 namespace icr {
 
@@ -14,13 +15,14 @@ int TextureLoads::add(Scene& scene, const std::filesystem::path& file, const std
   slot.index = int(scene.textures.size() - 1);
   arena_.execute([&] {
     tasks_.run([&slot, file, referrer, values] {
-      const auto start = Clock::now();
       try {
+        image_codec();  // waits for the image module where it still loads: not decoding time
+        const auto start = Clock::now();
         slot.texture = Texture::load(file, referrer, values);
+        slot.seconds = seconds_since(start);
       } catch (...) {
         slot.error = std::current_exception();
       }
-      slot.seconds = seconds_since(start);
     });
   });
   return slot.index;
