@@ -105,7 +105,7 @@ icr_part(scene DEPENDS core LIBS tinyobjloader::tinyobjloader nlohmann_json::nlo
   SOURCES src/scene/assets.cpp src/scene/camera.cpp src/scene/texture.cpp src/scene/texture_loads.cpp src/scene/mesh.cpp
           src/scene/scene_desc.cpp src/scene/scene.cpp src/scene/bsdf.cpp)
 icr_part(accel DEPENDS core scene LIBS embree TBB::tbb SOURCES src/accel/accel.cpp src/accel/ray_log.cpp)
-icr_part(light DEPENDS core scene accel SOURCES src/light/lights.cpp src/light/emitter_groups.cpp)
+icr_part(light DEPENDS core scene accel SOURCES src/light/lights.cpp src/light/emitter_groups.cpp src/light/lobe_light.cpp)
 icr_part(cache DEPENDS core LIBS TBB::tbb
   SOURCES src/cache/octree.cpp src/cache/candidates.cpp src/cache/record_weights.cpp src/cache/cache.cpp src/cache/tra.cpp src/cache/lck.cpp src/cache/lw.cpp
           src/cache/wf.cpp src/cache/cache_file.cpp)

@@ -3,6 +3,7 @@
  */
 #include "tasks/camera_path.h"
 
+#include "light/lobe_light.h"
 #include "scene/bsdf.h"
 
 namespace icr {
@@ -28,6 +29,14 @@ SpecularEvent specular_event(const Material& m, const SurfacePoint& sp, const Hi
   return event;
 }
 
+// The glossy vertex that a lobe's ray left, for the MIS weight of the light that ray reaches
+// (none after a mirror or a dielectric: no light sample finds light through a delta event).
+struct LobeOrigin {
+  bool glossy = false;
+  SurfacePoint sp;
+  float pdf = 0;  // the lobe's pdf of the ray's direction
+};
+
 }  // namespace
 
 Vec3 camera_path_radiance(const ShadingContext& ctx, Vec3 origin, Vec3 dir, const DiffuseIrradiance& diffuse_irradiance,
@@ -48,16 +57,28 @@ Vec3 camera_path_radiance(const ShadingContext& ctx, const RayQuery& cast, const
   Vec3 dir = cast.dir;
   Hit hit = cast.hit;
   bool found = cast.found;
+  LobeOrigin from;
   for (int events = 0;; ++events) {
-    if (!found) return radiance + throughput * (events == 0 ? ctx.lights.sky() : ctx.lights.escaped(dir));
+    if (!found) return radiance + throughput * (events == 0 ? ctx.lights.sky() : (from.glossy ? lobe_escaped(ctx.lights, from.sp, from.pdf, dir) : ctx.lights.escaped(dir)));
     travelled += hit.t;
     const SurfacePoint sp = make_surface(ctx.scene, hit, dir);
-    radiance += throughput * ctx.lights.emitted(hit.tri, -dir);
+    Vec3 emitted = ctx.lights.emitted(hit.tri, -dir);
+    if (from.glossy && max_component(emitted) > 0)
+      emitted = emitted * lobe_hit_weight(ctx.lights, from.sp, from.pdf, hit.tri, hit.position, dir);
+    radiance += throughput * emitted;
     if (max_component(sp.albedo) > 0)
       radiance += throughput * sp.albedo * diffuse_irradiance(sp, events == 0 ? 0.0f : travelled) * (1.0f / kPi);
     const Material& m = ctx.scene.material(hit.tri);
     if ((!m.specular() && !m.glossy()) || events == kMaxSpecularEvents) return radiance;
     const SpecularEvent event = specular_event(m, sp, hit, -dir, events_rng);
+    from = LobeOrigin{};
+    if (m.glossy()) {
+      // The lobe's light by light sampling; the event's ray below brings the rest.
+      const PhongLobe lobe{m.ks, m.phong_exponent};
+      const LightSample ls{events_rng.uniform(), events_rng.uniform(), events_rng.uniform()};
+      radiance += throughput * lobe_light_sampled(ctx.lights, lobe, sp, -dir, ls, counts);
+      from = LobeOrigin{true, sp, lobe.pdf(sp.ns, -dir, event.wi)};
+    }
     // A direction on the wrong side of the geometric surface (where the shading normal tilts
     // it there) carries nothing: the surface would block it.
     if ((dot(event.wi, sp.ng) < 0) != event.transmitted || max_component(event.weight) <= 0) return radiance;

@@ -6,9 +6,13 @@
  * at most kMaxSpecularEvents such events. At every hit whose material has a diffuse part
  * (Kd > 0) that part's radiance Kd / pi * E is added, with E from `diffuse_irradiance`: direct
  * light plus indirect irradiance (the cache for --gi ic, a path for --gi path), as at any camera
- * hit. Emission is counted wherever the ray arrives (from the camera or a specular event;
- * diffuse vertices count light through direct lighting); a ray that escapes sees the sky, and
- * after a specular event the sun's disc as well (direct lighting never samples it from there).
+ * hit. At a glossy vertex the lobe's direct light comes from two strategies weighed by the
+ * power heuristic (Veach 1997): one light sample per emitter kind (area, sun, sky: lights.h)
+ * through the lobe, and the lobe's own ray, whose emitter, sun or sky takes the complementary
+ * weight. Emission is counted in full where the ray arrives from the camera or a mirror or
+ * dielectric (delta events, which no light sample finds light through; diffuse vertices count
+ * light through direct lighting); a ray that escapes sees the sky, and after a specular or
+ * glossy event the sun's disc as well.
  * The rays of the indirect estimates (hemisphere rays, paths) see only a surface's diffuse part
  * (no caustics), and shadow rays stop at every surface but a cut-out's holes.
  */

@@ -1,7 +1,7 @@
 /*
  * sampling.h: stratified and cosine-weighted hemisphere sampling, uniform triangle and cone
  * sampling, and the sample sequences of a pixel (stratified, progressive). Pure functions over
- * unit-square samples.
+ * unit-square samples; the power heuristic that weighs two sampling strategies.
  */
 #pragma once
 #include <cstdint>
@@ -21,6 +21,13 @@ void uniform_triangle(float u, float v, float& b0, float& b1);
 Vec3 uniform_cone(float u, float v, float cos_max);
 // The same cone given by its height 1 - cos_max, which keeps its digits for narrow cones.
 Vec3 uniform_cone_from_height(float u, float v, float one_minus_cos_max);
+
+// The power heuristic (Veach 1997, beta 2): the multiple-importance weight of a sample drawn
+// with pdf `chosen` where another strategy would have drawn it with pdf `other`.
+inline float power_heuristic(float chosen, float other) {
+  const float a = chosen * chosen, b = other * other;
+  return a > 0 ? a / (a + b) : 0.0f;
+}
 
 // Stratum (sx, sy) of an n x n grid for sample index i of a pixel, scrambled per pixel so that
 // neighbouring pixels do not share stratum order.

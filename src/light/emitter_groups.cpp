@@ -76,7 +76,8 @@ void describe_group(const Scene& scene, const std::vector<EmitterGroups::Triangl
 
 }  // namespace
 
-EmitterGroups::EmitterGroups(const Scene& scene) : group_of_(scene.triangle_count(), kNone) {
+EmitterGroups::EmitterGroups(const Scene& scene)
+    : group_of_(scene.triangle_count(), kNone), entry_of_(scene.triangle_count(), kNone) {
   std::vector<Triangle> emissive;
   for (uint32_t t = 0; t < scene.triangle_count(); ++t) {
     if (!scene.material(t).emissive()) continue;
@@ -117,6 +118,7 @@ EmitterGroups::EmitterGroups(const Scene& scene) : group_of_(scene.triangle_coun
     g.power += triangle_power(scene, t);
     triangles_.push_back(t);
     group_of_[t.tri] = uint32_t(groups_.size() - 1);
+    entry_of_[t.tri] = uint32_t(triangles_.size() - 1);
   }
   double total_power = 0;
   for (EmitterGroup& g : groups_) {

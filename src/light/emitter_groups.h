@@ -60,6 +60,8 @@ class EmitterGroups {
   // The group of an emissive triangle, or kNone for one that emits nothing.
   static constexpr uint32_t kNone = 0xffffffffu;
   uint32_t group_of(uint32_t tri) const { return group_of_[tri]; }
+  // The entry of an emissive triangle (one whose group_of is not kNone).
+  const Triangle& triangle_of(uint32_t tri) const { return triangles_[entry_of_[tri]]; }
 
   // The group that a point at p with unit normal n samples, for a pick number in [0, 1).
   GroupChoice choose(Vec3 p, Vec3 n, float pick) const;
@@ -75,6 +77,7 @@ class EmitterGroups {
   std::vector<EmitterGroup> groups_;
   std::vector<Triangle> triangles_;     // grouped: each group's range is contiguous
   std::vector<uint32_t> group_of_;      // per scene triangle
+  std::vector<uint32_t> entry_of_;      // per scene triangle: its index in triangles_ (emissive ones)
   std::vector<float> power_cdf_;        // per group: the static choice beyond kWeighedGroups
 };
 

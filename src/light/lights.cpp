@@ -39,13 +39,22 @@ Vec3 Lights::irradiance(Vec3 p, Vec3 n, Vec3 ng, const LightSample& s, RayCounts
 Vec3 Lights::area_irradiance(Vec3 p, Vec3 n, Vec3 ng, const LightSample& s, RayCounts& counts) const {
   const GroupChoice choice = groups_.choose(p, n, s.pick);
   if (!(choice.probability > 0)) return Vec3(0);  // nothing can light p: no ray
-  const EmitterGroup& g = groups_.groups()[choice.group];
+  if (cone_from(groups_.groups()[choice.group], p)) return cone_irradiance(choice, p, n, ng, s, counts);
+  return triangle_irradiance(choice, p, n, ng, s, counts);
+}
+
+bool Lights::cone_from(const EmitterGroup& g, Vec3 p) const {
   const Vec3 to_center = g.center - p;
   // Near its bounding sphere the cone widens to a hemisphere and most of it misses the group.
   constexpr float kConeMinDistance = 1.05f;
-  if (g.cone_sampled && dot(to_center, to_center) > (kConeMinDistance * g.radius) * (kConeMinDistance * g.radius))
-    return cone_irradiance(choice, p, n, ng, s, counts);
-  return triangle_irradiance(choice, p, n, ng, s, counts);
+  return g.cone_sampled && dot(to_center, to_center) > (kConeMinDistance * g.radius) * (kConeMinDistance * g.radius);
+}
+
+float Lights::cone_one_minus_cos(const EmitterGroup& g, Vec3 origin) const {
+  const Vec3 to_center = g.center - origin;
+  const float sin2_max = std::min(1.0f, g.radius * g.radius / dot(to_center, to_center));
+  // 1 - cos, written so that it keeps its digits when the cone is narrow (a small, far light).
+  return sin2_max / (1 + std::sqrt(1 - sin2_max));
 }
 
 Vec3 Lights::cone_irradiance(const GroupChoice& choice, Vec3 p, Vec3 n, Vec3 ng, const LightSample& s,
@@ -108,6 +117,102 @@ Vec3 Lights::sky_irradiance(Vec3 p, Vec3 n, Vec3 ng, const LightSample& s, RayCo
   if (dot(ng, wi) <= 0) return Vec3(0);
   if (accel_.occluded(accel_.offset_origin(p, ng, wi), wi, 1e30f, RayKind::shadow, counts)) return Vec3(0);
   return sky_ * kPi;  // L cos / pdf with pdf = cos / pi
+}
+
+bool Lights::has(Strategy k) const {
+  switch (k) {
+    case Strategy::area: return !groups_.empty();
+    case Strategy::sun: return sun_.enabled;
+    case Strategy::sky: return max_component(sky_) > 0;
+  }
+  return false;
+}
+
+Lights::DirectionSample Lights::sample_direction(Strategy k, Vec3 p, Vec3 n, Vec3 ng, const LightSample& s) const {
+  DirectionSample d;
+  d.kind = k;
+  switch (k) {
+    case Strategy::area:
+      return area_direction(p, n, ng, s);
+    case Strategy::sun:
+      d.wi = sun_frame_.to_world(uniform_cone(s.u, s.v, sun_cos_max_));
+      d.pdf = 1 / sun_solid_angle_;
+      break;
+    case Strategy::sky:
+      d.wi = Frame(n).to_world(cosine_hemisphere(s.u, s.v));
+      d.pdf = sky_pdf(n, d.wi);
+      break;
+  }
+  if (dot(n, d.wi) <= 0 || dot(ng, d.wi) <= 0) d.pdf = 0;
+  return d;
+}
+
+Lights::DirectionSample Lights::area_direction(Vec3 p, Vec3 n, Vec3 ng, const LightSample& s) const {
+  const GroupChoice choice = groups_.choose(p, n, s.pick);
+  if (!(choice.probability > 0)) return {};
+  const EmitterGroup& g = groups_.groups()[choice.group];
+  DirectionSample d;
+  d.group = choice.group;
+  if (cone_from(g, p)) {
+    d.cone = true;
+    d.origin = accel_.offset_origin(p, ng, g.center - p);
+    const Vec3 to_center = g.center - d.origin;
+    d.distance = length(to_center);
+    const float one_minus_cos_max = cone_one_minus_cos(g, d.origin);
+    d.wi = Frame(to_center / d.distance).to_world(uniform_cone_from_height(s.u, s.v, one_minus_cos_max));
+    d.pdf = choice.probability / (2 * kPi * one_minus_cos_max);
+  } else {
+    const EmitterGroups::Triangle& em = groups_.triangle_by_power(g, choice.pick);
+    float b0, b1;
+    uniform_triangle(s.u, s.v, b0, b1);
+    d.tri = em.tri;
+    d.origin = scene_.vertex(em.tri, 0) * b0 + scene_.vertex(em.tri, 1) * b1 + scene_.vertex(em.tri, 2) * (1 - b0 - b1);
+    const Vec3 to_light = d.origin - p;
+    const float dist2 = dot(to_light, to_light);
+    if (!(dist2 > 0)) return {};
+    d.wi = to_light / std::sqrt(dist2);
+    const float cos_light = -dot(scene_.geometric_normal(em.tri), d.wi);
+    if (cos_light <= 0) return {};
+    d.pdf = choice.probability * em.pmf / em.area * dist2 / cos_light;
+  }
+  if (dot(n, d.wi) <= 0 || dot(ng, d.wi) <= 0) d.pdf = 0;
+  return d;
+}
+
+Vec3 Lights::radiance_along(const DirectionSample& d, Vec3 p, Vec3 ng, RayCounts& counts) const {
+  if (!(d.pdf > 0)) return Vec3(0);
+  if (d.kind == Strategy::sun || d.kind == Strategy::sky) {
+    if (accel_.occluded(accel_.offset_origin(p, ng, d.wi), d.wi, 1e30f, RayKind::shadow, counts)) return Vec3(0);
+    return d.kind == Strategy::sun ? sun_.radiance : sky_;
+  }
+  if (!d.cone) {
+    if (accel_.segment_occluded(p, ng, d.origin, RayKind::shadow, counts)) return Vec3(0);
+    return scene_.material(d.tri).ke;
+  }
+  // As cone_irradiance: an occlusion ray up to the bounding sphere, the closest hit through it.
+  const EmitterGroup& g = groups_.groups()[d.group];
+  const float sphere_entry = std::max(0.0f, (d.distance - g.radius) * (1 - 1e-4f));
+  if (sphere_entry > 0 && accel_.occluded(d.origin, d.wi, sphere_entry, RayKind::shadow, counts)) return Vec3(0);
+  Hit hit;
+  if (!accel_.intersect(d.origin + d.wi * sphere_entry, d.wi, d.distance + g.radius - sphere_entry, hit, RayKind::shadow,
+                        counts) ||
+      groups_.group_of(hit.tri) != d.group || dot(hit.geometric_normal, d.wi) >= 0)
+    return Vec3(0);
+  return scene_.material(hit.tri).ke;
+}
+
+float Lights::area_pdf(Vec3 p, Vec3 n, Vec3 ng, uint32_t tri, Vec3 q, Vec3 wi) const {
+  const uint32_t group = groups_.group_of(tri);
+  if (group == EmitterGroups::kNone) return 0;
+  const float probability = groups_.probability(group, p, n);
+  if (!(probability > 0)) return 0;
+  const EmitterGroup& g = groups_.groups()[group];
+  if (cone_from(g, p)) return probability / (2 * kPi * cone_one_minus_cos(g, accel_.offset_origin(p, ng, g.center - p)));
+  const float cos_light = std::fabs(dot(scene_.geometric_normal(tri), wi));
+  if (!(cos_light > 0)) return 0;
+  const EmitterGroups::Triangle& em = groups_.triangle_of(tri);
+  const Vec3 d = q - p;
+  return probability * em.pmf / em.area * dot(d, d) / cos_light;
 }
 
 }  // namespace icr

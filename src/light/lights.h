@@ -10,8 +10,14 @@
  * - Sun: a distant disc of given angular radius and radiance, sampled uniformly in its cone.
  * - Sky: constant radiance over the whole sphere of directions, cosine-sampled.
  * All estimators return irradiance E (RGB) at a point; outgoing diffuse radiance is kd/pi * E.
+ *
+ * For a BSDF other than the diffuse one (a glossy lobe, whose own sampling is weighed against
+ * these by multiple importance sampling), each kind is also a strategy giving a direction, the
+ * radiance along it and its pdf per solid angle; the pdfs of a direction found by another
+ * sampler (a lobe's ray that hits an emitter or escapes) follow from the same construction.
  */
 #pragma once
+#include <algorithm>
 #include <vector>
 
 #include "accel/accel.h"
@@ -56,6 +62,35 @@ class Lights {
   // Emitted radiance seen from direction `toward_viewer` off triangle `tri` (one-sided).
   Vec3 emitted(uint32_t tri, Vec3 toward_viewer) const;
 
+  // The emitter kinds as sampling strategies for light arriving in one direction.
+  enum class Strategy { area, sun, sky };
+  // A direction proposed by a strategy; what arrives along it takes a ray (radiance_along), so
+  // that a caller whose BSDF gives it no weight casts none.
+  struct DirectionSample {
+    Vec3 wi;
+    float pdf = 0;  // per solid angle; 0: the strategy gave no direction
+    Strategy kind = Strategy::area;
+    uint32_t group = 0;   // area: the chosen group
+    uint32_t tri = 0;     // area, by triangle: the emitter triangle
+    bool cone = false;    // area: sampled through the group's bounding cone
+    Vec3 origin;          // area: the cone's ray origin, or the point on the triangle
+    float distance = 0;   // area, cone: from origin to the group's centre
+  };
+  bool has(Strategy k) const;
+  // One direction from strategy k at p (unit shading normal n, geometric ng on its side); the
+  // directions lie above both tangent planes.
+  DirectionSample sample_direction(Strategy k, Vec3 p, Vec3 n, Vec3 ng, const LightSample& s) const;
+  // The radiance arriving at p along a sampled direction: 0 where something blocks it.
+  Vec3 radiance_along(const DirectionSample& d, Vec3 p, Vec3 ng, RayCounts& counts) const;
+  // The area strategy's pdf at (p, n, ng) for the direction wi of a ray that reached emissive
+  // triangle `tri` at `q`.
+  float area_pdf(Vec3 p, Vec3 n, Vec3 ng, uint32_t tri, Vec3 q, Vec3 wi) const;
+  // The sun's pdf for direction wi (1 / its solid angle inside its disc, else 0), and the sky's
+  // (cosine about n).
+  float sun_pdf(Vec3 wi) const { return sun_.enabled && dot(wi, sun_.direction) >= sun_cos_max_ ? 1 / sun_solid_angle_ : 0; }
+  float sky_pdf(Vec3 n, Vec3 wi) const { return std::max(0.0f, dot(n, wi)) * (1 / kPi); }
+  Vec3 sun_radiance() const { return sun_.enabled ? sun_.radiance : Vec3(0); }
+
  private:
   Vec3 area_irradiance(Vec3 p, Vec3 n, Vec3 ng, const LightSample& s, RayCounts& counts) const;
   Vec3 cone_irradiance(const GroupChoice& choice, Vec3 p, Vec3 n, Vec3 ng, const LightSample& s,
@@ -64,6 +99,10 @@ class Lights {
                            RayCounts& counts) const;
   Vec3 sun_irradiance(Vec3 p, Vec3 n, Vec3 ng, const LightSample& s, RayCounts& counts) const;
   Vec3 sky_irradiance(Vec3 p, Vec3 n, Vec3 ng, const LightSample& s, RayCounts& counts) const;
+  DirectionSample area_direction(Vec3 p, Vec3 n, Vec3 ng, const LightSample& s) const;
+  // Whether group g is sampled through its bounding cone from p, and the cone's 1 - cos there.
+  bool cone_from(const EmitterGroup& g, Vec3 p) const;
+  float cone_one_minus_cos(const EmitterGroup& g, Vec3 origin) const;
 
   const Scene& scene_;
   const Accel& accel_;
