@@ -2,13 +2,15 @@
  * test_adaptive.cpp: adaptive pixel sampling (--noise-threshold): the pixel estimate's
  * standard error and stopping rule, the progressive sample sequences (nets at every power of 2,
  * uniform per pixel), and renders in which a flat region stops early, edges take more samples
- * and the image mean stays within 0.5% of the fixed-spp image, and in which --seed changes the
- * samples.
+ * and the image mean stays within 0.5% of the fixed-spp image, dark flat regions take more
+ * samples than bright ones (the error is judged on screen, in sRGB) and their sRGB error falls
+ * below that of the same samples spread evenly, and in which --seed changes the samples.
  */
 #include <cmath>
 
 #include <gtest/gtest.h>
 
+#include "core/color.h"
 #include "core/sampling.h"
 #include "film/pixel_estimate.h"
 #include "render_support.h"
@@ -35,10 +37,68 @@ TEST(PixelEstimate, StandardErrorIsSigmaOverRootN) {
   EXPECT_TRUE(e.converged(0.13));
 }
 
-TEST(PixelEstimate, DarkPixelsAreJudgedAgainstTheFloor) {
+TEST(PixelEstimate, DarkPixelsAreJudgedOnScreenAndAgainstTheFloor) {
+  // Mean 0.001, SE 2.6e-4 in linear terms: below the floor of the linear rule this replaced
+  // (0.01 * 0.05), but 3.3e-3 on screen (the sRGB slope there is 12.92) against 0.1 * T.
   PixelEstimate e;
   for (int i = 0; i < 16; ++i) e.add(Vec3(i % 2 ? 0.002f : 0.0f));
-  EXPECT_TRUE(e.converged(0.01));  // SE 2.6e-4 < 0.01 * kDarkFloor
+  EXPECT_NEAR(e.display_error(), 12.92 * e.standard_error(), 1e-12);
+  EXPECT_FALSE(e.converged(0.03));
+  EXPECT_TRUE(e.converged(0.04));
+}
+
+TEST(PixelEstimate, ADarkPixelNeedsALowerRelativeErrorThanABrightOne) {
+  // The same relative standard error (about 3%) at means 0.02 and 0.5: relative to the displayed
+  // value the dark pixel's is larger (the sRGB curve's slope over its value grows towards black),
+  // so a threshold between the two stops the bright pixel alone.
+  PixelEstimate dark, bright;
+  for (int i = 0; i < 64; ++i) {
+    dark.add(Vec3(i % 2 ? 0.025f : 0.015f));
+    bright.add(Vec3(i % 2 ? 0.625f : 0.375f));
+  }
+  const double rel_dark = dark.display_error() / double(linear_to_srgb(0.02f));
+  const double rel_bright = bright.display_error() / double(linear_to_srgb(0.5f));
+  EXPECT_GT(rel_dark, 1.2 * rel_bright);  // the sRGB curve's slope over value grows towards black
+  const double between = 0.5 * (rel_dark + rel_bright);
+  EXPECT_TRUE(bright.converged(between));
+  EXPECT_FALSE(dark.converged(between));
+}
+
+// A pixel stopped by `converged` on adaptive sampling's schedule for 64 spp, its samples uniform
+// in [0, 2 mean] (a relative standard deviation of 58%): (samples taken, its mean).
+template <class Rule>
+std::pair<int, double> sampled_pixel(Rule converged, double mean, Rng& rng) {
+  PixelEstimate e;
+  while (e.count() < 64) {
+    const int round = e.count() == 0 ? adaptive_min_samples(64) : adaptive_batch(64);
+    for (int i = 0; i < round; ++i) e.add(Vec3(float(2 * mean * double(rng.uniform()))));
+    if (converged(e)) break;
+  }
+  return {e.count(), double(e.mean().y)};
+}
+
+TEST(PixelEstimate, ADarkFlatRegionTakesMoreSamplesThanUnderTheLinearRuleAndItsScreenErrorFalls) {
+  // 4096 pixels of a flat region at linear 0.01 (on screen 0.10), stopped by the display rule at
+  // the default threshold and by the rule it replaced (SE <= 0.2 max(mean, 0.05), linear, the
+  // old default): at least 1.5 times the samples, and a lower RMSE of the displayed means.
+  const double truth = 0.01;
+  const auto linear_rule = [](const PixelEstimate& e) {
+    return e.count() > 1 && e.standard_error() <= 0.2 * std::max(double(e.mean().y), 0.05);
+  };
+  const auto display_rule = [](const PixelEstimate& e) { return e.converged(RenderSettings{}.noise_threshold); };
+  Rng rng_a(5), rng_b(5);
+  double samples_linear = 0, samples_display = 0, error_linear = 0, error_display = 0;
+  const double shown = linear_to_srgb(float(truth));
+  for (int k = 0; k < 4096; ++k) {
+    const auto [n_a, m_a] = sampled_pixel(linear_rule, truth, rng_a);
+    const auto [n_b, m_b] = sampled_pixel(display_rule, truth, rng_b);
+    samples_linear += n_a;
+    samples_display += n_b;
+    error_linear += std::pow(linear_to_srgb(float(m_a)) - shown, 2);
+    error_display += std::pow(linear_to_srgb(float(m_b)) - shown, 2);
+  }
+  EXPECT_GT(samples_display, 1.5 * samples_linear);
+  EXPECT_LT(std::sqrt(error_display), 0.85 * std::sqrt(error_linear));  // 1 / sqrt(1.5) would be 0.82
 }
 
 TEST(ProgressiveSequence, EveryPrefixCoversTheSquareEvenly) {
@@ -110,11 +170,11 @@ struct AdaptiveRender {
 };
 
 AdaptiveRender render_cornell(float noise_threshold, uint32_t seed = 0, bool deterministic = false,
-                              GiMode gi = GiMode::ic) {
+                              GiMode gi = GiMode::ic, int spp = 64) {
   SceneDesc desc = load_desc(source_dir() / "scenes" / "cornell.json");
   desc.camera.width = 96;
   desc.camera.height = 64;
-  desc.render.spp = 64;
+  desc.render.spp = spp;
   desc.render.noise_threshold = noise_threshold;
   desc.render.seed = seed;
   desc.render.gi = gi;
@@ -178,6 +238,39 @@ TEST(AdaptiveRender, FlatRegionsStopEarlyEdgesTakeMoreAndTheMeanHolds) {
       << "edges " << edge_samples / edges << " samples, flat " << flat_samples / flats;
 
   const Vec3 a = fixed.film.mean(), b = adaptive.film.mean();
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(b[c], a[c], 0.005 * a[c]) << "channel " << c;
+}
+
+TEST(AdaptiveRender, DarkFlatRegionsTakeMoreSamplesThanBrightOnesAndTheMeanHolds) {
+  // Against a fixed 256-spp render of another seed, the adaptive render at the default threshold:
+  // dark flat pixels (linear luminance 0.002-0.02: the shadows, on screen 0.03-0.15) take more
+  // samples than bright flat ones (above 0.08), where the linear rule this replaced gave them no
+  // more; the image mean stays within 0.5%.
+  const AdaptiveRender truth = render_cornell(0, 7, false, GiMode::ic, 256);
+  const AdaptiveRender adaptive = render_cornell(RenderSettings{}.noise_threshold);
+  const int w = truth.film.width, h = truth.film.height;
+  double dark_samples = 0, bright_samples = 0;
+  int darks = 0, brights = 0;
+  for (int y = 1; y + 1 < h; ++y)
+    for (int x = 1; x + 1 < w; ++x) {
+      const float l = luminance(truth.film.at(x, y));
+      const float step = std::max(std::fabs(luminance(truth.film.at(x + 1, y)) - luminance(truth.film.at(x - 1, y))),
+                                  std::fabs(luminance(truth.film.at(x, y + 1)) - luminance(truth.film.at(x, y - 1))));
+      if (step > 0.1f * std::max(l, 0.01f)) continue;  // not flat
+      const double n = adaptive.samples[size_t(y) * size_t(w) + size_t(x)];
+      if (l < 0.02f && l > 0.002f) {
+        dark_samples += n;
+        ++darks;
+      } else if (l > 0.08f) {
+        bright_samples += n;
+        ++brights;
+      }
+    }
+  ASSERT_GT(darks, 100);
+  ASSERT_GT(brights, 100);
+  EXPECT_GT(dark_samples / darks, 1.3 * bright_samples / brights)
+      << "dark " << dark_samples / darks << " samples, bright " << bright_samples / brights;
+  const Vec3 a = truth.film.mean(), b = adaptive.film.mean();
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(b[c], a[c], 0.005 * a[c]) << "channel " << c;
 }
 

@@ -76,7 +76,7 @@ void add_render_options(CLI::App& render, Options& o) {
   render.add_option("--bounces", o.bounces, "indirect diffuse bounces (default " + std::to_string(defaults.bounces) + ")")->check(int_in(0, 16));
   render.add_option("--rays-per-record", o.rays_per_record, "hemisphere rays per record (default " + std::to_string(defaults.rays_per_record) + ")")->check(int_in(16, 65536));
   render.add_option("--noise-threshold", o.noise_threshold,
-                    "adaptive sampling: a pixel stops once its relative standard error is at most T "
+                    "adaptive sampling: a pixel stops once its relative standard error on screen (sRGB) is at most T "
                     "(--spp is then the most it takes; default " + short_number(defaults.noise_threshold) +
                     "; 0: every pixel takes --spp)")
       ->check(finite_in(0, 1));

@@ -3,21 +3,25 @@
  * the mean radiance of its camera samples, and the running variance of their luminance
  * (Welford's update), from which the standard error of the mean follows.
  *
- * A pixel has converged when the standard error of its mean luminance is at most T times its
- * mean luminance, that mean floored at kDarkFloor: without the floor a nearly black pixel, whose
- * relative error stays large however many samples it takes, would always take the maximum,
- * though its absolute error is already below what any display shows.
+ * A pixel has converged when the standard error of its mean luminance as a screen shows it (the
+ * linear error times the sRGB transfer's slope at the mean, core/color.h) is at most T times the
+ * displayed mean, that floored at kDisplayFloor. On a screen a dark pixel's noise is magnified
+ * (the slope is 12.92 near black against 0.5 at white), so dark pixels take the samples that
+ * hide their grain; the floor keeps a nearly black pixel, whose relative error stays large
+ * however many samples it takes, from always taking the maximum: its grain is then below
+ * T * kDisplayFloor in display values.
  */
 #pragma once
 #include <cmath>
 
+#include "core/color.h"
 #include "core/math.h"
 
 namespace icr {
 
 class PixelEstimate {
  public:
-  static constexpr double kDarkFloor = 0.05;  // radiance; a mid-grey pixel is about 0.2
+  static constexpr double kDisplayFloor = 0.1;  // a displayed value; linear 0.01
 
   void add(Vec3 radiance) {
     ++count_;
@@ -33,8 +37,11 @@ class PixelEstimate {
   double standard_error() const {
     return count_ > 1 ? std::sqrt(m2_ / double(count_ - 1) / double(count_)) : 0.0;
   }
+  // The standard error as a screen shows it.
+  double display_error() const { return standard_error() * linear_to_srgb_slope(std::max(mean_y_, 0.0)); }
   bool converged(double threshold) const {
-    return count_ > 1 && standard_error() <= threshold * std::max(mean_y_, kDarkFloor);
+    return count_ > 1 &&
+           display_error() <= threshold * std::max(double(linear_to_srgb(float(std::max(mean_y_, 0.0)))), kDisplayFloor);
   }
 
  private:

@@ -79,7 +79,7 @@ struct RenderSettings {
   // standard error of its mean luminance is at most T times that mean (film/pixel_estimate.h),
   // samples_per_pixel() being the most it takes. On by default: flat pixels stop at 8 samples,
   // edges and bright features take up to 64 (perf/results/quality.md).
-  float noise_threshold = 0.2f;
+  float noise_threshold = 0.1f;
   LookupMode lookups = LookupMode::pixel;
   uint32_t seed = 0;              // varies every random stream (independent renders of one scene)
 
