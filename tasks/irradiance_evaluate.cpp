@@ -30,6 +30,7 @@ Record evaluate_irradiance(const PassContext& pass, const SurfacePoint& sp, uint
     // run in order on this thread (the pass's other tiles keep the threads busy).
     RayCounts counts;
     gather_hemisphere_rows(pass.shading, sp, level, seed, 0, samples.layout.theta, deeper, samples, counts);
+    refine_bright_strata(pass.shading, sp, level, seed, deeper, samples, counts);
     pass.stats->local().rays += counts;
     return record_by_metric(samples, sp, settings.error_metric);
   }
@@ -40,6 +41,10 @@ Record evaluate_irradiance(const PassContext& pass, const SurfacePoint& sp, uint
       pass.stats->local().rays += counts;
     });
   });
+  // The strata next to bright ones, once every row has its first rays (record_compute.h).
+  RayCounts counts;
+  refine_bright_strata(pass.shading, sp, level, seed, deeper, samples, counts);
+  pass.stats->local().rays += counts;
   return record_by_metric(samples, sp, settings.error_metric);
 }
 

@@ -1,7 +1,7 @@
 /*
  * shading_support.h: a scene loaded with everything a hemisphere gather needs (Embree scene,
  * lights, camera), for tests that compute records at chosen points: test_gradients,
- * test_hessian.
+ * test_hessian, test_record_refine.
  */
 #pragma once
 #include <memory>
@@ -24,7 +24,8 @@ class ShadingScene {
 
   // The hemisphere samples of `rays` rays at p with normal n, one bounce, random streams keyed
   // by `seed` (the same seed at nearby points: differences are not noise).
-  HemisphereSamples gather(Vec3 p, Vec3 n, int rays, uint32_t seed = 1234) const {
+  // `refine`: then refine_bright_strata, its added rays counted in *added.
+  HemisphereSamples gather(Vec3 p, Vec3 n, int rays, uint32_t seed = 1234, bool refine = false, int* added = nullptr) const {
     const ShadingContext ctx{*scene_, *accel_, *lights_, *camera_, desc_.render};
     SurfacePoint sp;
     sp.p = p;
@@ -32,6 +33,10 @@ class ShadingScene {
     HemisphereSamples s = make_hemisphere_samples(rays);
     RayCounts counts;
     gather_hemisphere_rows(ctx, sp, 0, seed, 0, s.layout.theta, nullptr, s, counts);
+    if (refine) {
+      const int more = refine_bright_strata(ctx, sp, 0, seed, nullptr, s, counts);
+      if (added) *added += more;
+    }
     return s;
   }
   Record record_at(Vec3 p, Vec3 n, int rays) const { return record_from_samples(gather(p, n, rays), Frame(n), p); }

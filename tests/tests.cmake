@@ -2,6 +2,7 @@
 icr_test(test_furnace LABELS unit image)
 icr_test(test_direct_lighting LABELS unit image)
 icr_test(test_lobe_light LABELS unit TIMEOUT 60)
+icr_test(test_record_refine LABELS unit TIMEOUT 60)
 icr_test(test_emitter_groups LABELS unit)
 icr_test(test_cache_stress LABELS stress)
 icr_test(test_bad_input LABELS cli)

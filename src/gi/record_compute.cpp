@@ -36,6 +36,35 @@ HemisphereSamples make_hemisphere_samples(int rays) {
   return s;
 }
 
+namespace {
+
+// One hemisphere ray at cosine-weighted coordinates (u, v): the radiance it brings back and its
+// hit distance (+inf for a miss).
+void trace_hemisphere_ray(const ShadingContext& ctx, const SurfacePoint& sp, const Frame& frame, float u, float v,
+                          uint32_t level, const DeeperIndirect* deeper, Rng& rng, Vec3& radiance, float& distance,
+                          RayCounts& counts) {
+  radiance = Vec3(0);
+  distance = std::numeric_limits<float>::infinity();
+  const Vec3 dir = frame.to_world(cosine_hemisphere(u, v));
+  if (dot(dir, sp.ng) <= 0) return;  // below the geometric surface: treat as blocked, no light
+  Hit hit;
+  if (!ctx.accel.intersect(ctx.accel.offset_origin(sp.p, sp.ng, dir), dir, 1e30f, hit, RayKind::hemisphere, counts)) {
+    radiance = ctx.lights.sky();
+    return;
+  }
+  distance = hit.t;
+  const SurfacePoint h = make_surface(ctx.scene, hit, dir, Texture::Detail::coarse);
+  if (max_component(h.albedo) <= 0) return;
+  const LightSample ls{rng.uniform(), rng.uniform(), rng.uniform()};
+  Vec3 e = ctx.lights.irradiance(h.p, h.ns, h.ng, ls, counts, deeper ? Lights::Sky::via_hemisphere : Lights::Sky::sampled);
+  if (deeper) e += (*deeper)(h, level + 1);
+  radiance = h.albedo * e * (1.0f / kPi);
+}
+
+float tan_theta_of(float sin2) { return std::sqrt(sin2 / std::max(1e-6f, 1 - sin2)); }
+
+}  // namespace
+
 void gather_hemisphere_rows(const ShadingContext& ctx, const SurfacePoint& sp, uint32_t level, uint32_t seed,
                             int row_begin, int row_end, const DeeperIndirect* deeper, HemisphereSamples& out,
                             RayCounts& counts) {
@@ -49,25 +78,62 @@ void gather_hemisphere_rows(const ShadingContext& ctx, const SurfacePoint& sp, u
       const float v = (float(k) + rng.uniform()) / float(N);
       out.sin2[s] = u;
       out.phi[s] = 2 * kPi * v;
-      out.radiance[s] = Vec3(0);
-      out.distance[s] = std::numeric_limits<float>::infinity();
-      const Vec3 dir = frame.to_world(cosine_hemisphere(u, v));
-      if (dot(dir, sp.ng) <= 0) continue;  // below the geometric surface: treat as blocked, no light
-      Hit hit;
-      if (!ctx.accel.intersect(ctx.accel.offset_origin(sp.p, sp.ng, dir), dir, 1e30f, hit, RayKind::hemisphere, counts)) {
-        out.radiance[s] = ctx.lights.sky();
-        continue;
-      }
-      out.distance[s] = hit.t;
-      const SurfacePoint h = make_surface(ctx.scene, hit, dir, Texture::Detail::coarse);
-      if (max_component(h.albedo) <= 0) continue;
-      const LightSample ls{rng.uniform(), rng.uniform(), rng.uniform()};
-      Vec3 e = ctx.lights.irradiance(h.p, h.ns, h.ng, ls, counts,
-                                     deeper ? Lights::Sky::via_hemisphere : Lights::Sky::sampled);
-      if (deeper) e += (*deeper)(h, level + 1);
-      out.radiance[s] = h.albedo * e * (1.0f / kPi);
+      trace_hemisphere_ray(ctx, sp, frame, u, v, level, deeper, rng, out.radiance[s], out.distance[s], counts);
     }
   }
+}
+
+int refine_bright_strata(const ShadingContext& ctx, const SurfacePoint& sp, uint32_t level, uint32_t seed,
+                         const DeeperIndirect* deeper, HemisphereSamples& samples, RayCounts& counts) {
+  const int M = samples.layout.theta, N = samples.layout.phi;
+  const size_t n = size_t(M) * size_t(N);
+  std::vector<double> y(n);
+  double total = 0;
+  for (size_t i = 0; i < n; ++i) total += y[i] = double(luminance(samples.radiance[i]));
+  if (!(total > 0)) return 0;
+  // Strata to refine, chosen from the first rays alone before any is added.
+  std::vector<uint32_t> chosen;
+  for (int j = 0; j < M; ++j)
+    for (int k = 0; k < N; ++k) {
+      const size_t i = size_t(j) * size_t(N) + size_t(k);
+      const double others_mean = (total - y[i]) / double(n - 1);
+      bool bright_neighbour = false;
+      for (int dj = -1; dj <= 1 && !bright_neighbour; ++dj)
+        for (int dk = -1; dk <= 1; ++dk) {
+          if ((dj == 0 && dk == 0) || j + dj < 0 || j + dj >= M) continue;
+          if (y[size_t(j + dj) * size_t(N) + size_t((k + dk + N) % N)] > kBrightRatio * others_mean) {
+            bright_neighbour = true;
+            break;
+          }
+        }
+      if (bright_neighbour) chosen.push_back(uint32_t(i));
+    }
+  if (chosen.empty()) return 0;
+  samples.rays.assign(n, 1);
+  samples.rot_integrand.resize(n);
+  const Frame frame(sp.ns);
+  Rng rng(seed, 0xb417u, 0x4e4e);
+  for (const uint32_t i : chosen) {
+    const int j = int(i) / N, k = int(i) % N;
+    Vec3 sum = samples.radiance[i], rot = samples.radiance[i] * tan_theta_of(samples.sin2[i]);
+    double inverse_distance = std::isfinite(samples.distance[i]) ? 1.0 / samples.distance[i] : 0.0;
+    for (int r = 0; r < kRefineRays; ++r) {
+      const float u = (float(j) + rng.uniform()) / float(M);
+      const float v = (float(k) + rng.uniform()) / float(N);
+      Vec3 radiance;
+      float distance;
+      trace_hemisphere_ray(ctx, sp, frame, u, v, level, deeper, rng, radiance, distance, counts);
+      sum += radiance;
+      rot += radiance * tan_theta_of(u);
+      if (std::isfinite(distance)) inverse_distance += 1.0 / distance;
+    }
+    const float rays = float(1 + kRefineRays);
+    samples.rays[i] = uint8_t(1 + kRefineRays);
+    samples.radiance[i] = sum / rays;
+    samples.rot_integrand[i] = rot / rays;
+    samples.distance[i] = inverse_distance > 0 ? float(double(rays) / inverse_distance) : std::numeric_limits<float>::infinity();
+  }
+  return int(chosen.size()) * kRefineRays;
 }
 
 Record record_from_samples(const HemisphereSamples& s, const Frame& frame, Vec3 position) {
@@ -94,7 +160,7 @@ Record record_from_samples(const HemisphereSamples& s, const Frame& frame, Vec3 
       const float sin2 = s.sin2[i];
       const float tan_theta = std::sqrt(sin2 / std::max(1e-6f, 1 - sin2));
       // Rotational: d(n . w)/d(angle) over cos(theta) is tan(theta) along the rotation axis.
-      rot_sum += L * tan_theta;
+      rot_sum += !s.rays.empty() && s.rays[i] > 1 ? s.rot_integrand[i] : L * tan_theta;
       // Translational, radial term: between strata rows j-1 and j (boundary theta_j-).
       if (j > 0) {
         const float sin_m = std::sqrt(float(j) / float(M));

@@ -13,6 +13,16 @@
  *
  * From the same samples: the harmonic-mean distance R and the rotational and translational
  * irradiance gradients (Ward & Heckbert 1992, cosine-weighted form).
+ *
+ * Bright strata (refine_bright_strata): a small bright source (a sunlit patch, a lamp) that one
+ * stratum's ray happened to hit is likely to reach into the neighbouring strata too, whose rays
+ * may have missed it. Once every stratum has its first ray, a stratum takes kRefineRays more
+ * rays when one of its 8 neighbours brought a luminance above kBrightRatio times the mean of
+ * the strata other than itself. The choice never reads the stratum's own first ray, so its
+ * rays stay independent of it and the stratum's mean over all its rays stays unbiased (a choice
+ * that read its own ray would pull exactly the lucky strata back). A refined stratum's radiance
+ * is the mean of its rays, its distance their harmonic mean, and the rotational gradient's
+ * integrand L tan(theta) the mean over its rays, so the gradients use the same estimate.
  */
 #pragma once
 #include <functional>
@@ -40,6 +50,10 @@ struct HemisphereSamples {
   std::vector<float> distance;  // [j * N + k], +inf for a miss
   std::vector<float> sin2;      // sampled sin^2(theta) per stratum (its cosine-weighted coordinate)
   std::vector<float> phi;       // sampled azimuth per stratum
+  // Where refine_bright_strata gave a stratum more rays: their count (empty: one ray each), and
+  // the mean of L tan(theta) over them (the rotational gradient's integrand).
+  std::vector<uint8_t> rays;
+  std::vector<Vec3> rot_integrand;
 };
 
 // The record formulas on gathered samples (pure; unit-tested). `frame` is the record's frame.
@@ -50,6 +64,13 @@ Record record_from_samples(const HemisphereSamples& s, const Frame& frame, Vec3 
 void gather_hemisphere_rows(const ShadingContext& ctx, const SurfacePoint& sp, uint32_t level, uint32_t seed,
                             int row_begin, int row_end, const DeeperIndirect* deeper, HemisphereSamples& out,
                             RayCounts& counts);
+
+// More rays in the strata next to bright ones (see above), after every row is gathered; the
+// same seed as the rows'. Returns the rays added.
+constexpr float kBrightRatio = 8;
+constexpr int kRefineRays = 3;
+int refine_bright_strata(const ShadingContext& ctx, const SurfacePoint& sp, uint32_t level, uint32_t seed,
+                         const DeeperIndirect* deeper, HemisphereSamples& samples, RayCounts& counts);
 
 // Sizes `samples` for `rays` rays.
 HemisphereSamples make_hemisphere_samples(int rays);
