@@ -72,7 +72,7 @@ if(ICRENDER_JEMALLOC)
 endif()
 
 # One static library per part, stacked one way (each depends only on parts listed before it):
-#   core < scene < accel < light < cache < gi < film < tasks < render < cli
+#   core < scene < accel < light < cache < gi < film < tasks < render < view < cli
 # A part's include root holds only a link to its own folder, and a part sees the roots of the
 # parts it depends on, so an #include that runs the wrong way finds no file and fails to build.
 function(icr_part name)
@@ -133,13 +133,27 @@ if(ICRENDER_MPI)
   set_target_properties(icrender_mpi PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 endif()
 
+# The viewer (`icrender view`): an HTTP server (cpp-httplib) over progressive renders, and its
+# page, data/viewer/, compiled in as bytes (cmake/embed_files.cmake) so that it needs no path.
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
+file(GLOB icr_viewer_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/viewer/*)
+set(icr_viewer_assets ${CMAKE_BINARY_DIR}/generated/viewer_assets.cpp)
+add_custom_command(OUTPUT ${icr_viewer_assets}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${icr_viewer_assets} "-DFILES=${icr_viewer_files}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_files.cmake
+  DEPENDS ${icr_viewer_files} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_files.cmake
+  COMMENT "Embedding data/viewer/ into the viewer" VERBATIM)
+icr_part(view DEPENDS render LIBS PkgConfig::HTTPLIB PkgConfig::PNG nlohmann_json::nlohmann_json
+  SOURCES src/view/view_session.cpp src/view/view_server.cpp src/view/camera_json.cpp src/view/png_encode.cpp
+          src/view/scene_export.cpp ${icr_viewer_assets})
+
 # Everything below the CLI, for the tests, perf/ tools and fuzzers.
 add_library(icrender_core INTERFACE)
 target_link_libraries(icrender_core INTERFACE icr_render)
 target_compile_definitions(icrender_core INTERFACE ICRENDER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_dependencies(icrender_core icrender_oiio)
 
-icr_part(cli DEPENDS render LIBS CLI11::CLI11 SOURCES src/cli/options.cpp src/cli/render_command.cpp src/cli/cli.cpp)
+icr_part(cli DEPENDS render view LIBS CLI11::CLI11 SOURCES src/cli/options.cpp src/cli/render_command.cpp src/cli/view_command.cpp src/cli/cli.cpp)
 target_compile_definitions(icr_cli PRIVATE ICRENDER_VERSION="${PROJECT_VERSION}")
 # --version names OpenImageIO's version from its header alone: no library is loaded for it.
 target_include_directories(icr_cli PRIVATE $<TARGET_PROPERTY:PkgConfig::OIIO,INTERFACE_INCLUDE_DIRECTORIES>)

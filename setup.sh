@@ -7,15 +7,16 @@
 #
 # --extras also installs the packages of the optional features: ffmpeg (icrender --video) and, for
 # the perf/ scripts, python3-matplotlib (perf/figure1 and perf/animation's plots), linux-perf
-# (perf/profile) and povray (perf/peers/peers). Every other argument goes to cmake, e.g.
+# (perf/profile) and povray (perf/peers/peers), and chromium with tests/browser's node
+# modules (npm ci) for the viewer's browser test. Every other argument goes to cmake, e.g.
 # ./setup.sh --extras -DICRENDER_TESTS=OFF.
 set -euo pipefail
 cd "$(dirname "$0")"
 
 packages=(cmake g++ make pkg-config libtbb-dev libembree-dev libopenimageio-dev openimageio-tools
           libtinyobjloader-dev nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev libjemalloc-dev
-          openmpi-bin libopenmpi-dev dpkg-dev file)
-extras=(ffmpeg python3-matplotlib linux-perf povray)
+          openmpi-bin libopenmpi-dev dpkg-dev file libcpp-httplib-dev libpng-dev)
+extras=(ffmpeg python3-matplotlib linux-perf povray chromium)
 cmake_args=()
 for arg in "$@"; do
   if [ "$arg" = "--extras" ]; then
@@ -35,6 +36,11 @@ if [ ${#missing[@]} -gt 0 ]; then
   [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
   $sudo_cmd apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+if [[ " ${packages[*]} " == *" chromium "* ]] && [ ! -d tests/browser/node_modules ]; then
+  if command -v npm >/dev/null; then (cd tests/browser && npm ci --silent --no-audit --no-fund)
+  else echo "setup: no npm: the viewer's browser test will be skipped (install Node.js with npm)"; fi
 fi
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release ${cmake_args[@]+"${cmake_args[@]}"} >/dev/null

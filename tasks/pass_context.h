@@ -4,8 +4,11 @@
  * overture), the per-thread statistics, the progress display and the pass's geometry (tile
  * size, pixel stride). In a deterministic pass each tile runs with its own copy, whose
  * tile_records holds the tile's records of the pass (the shared cache is then read-only).
+ * A set cancel flag makes the pass skip its remaining tiles (the viewer's camera moves).
  */
 #pragma once
+#include <atomic>
+
 #include <tbb/enumerable_thread_specific.h>
 
 #include "cache/cache.h"
@@ -31,6 +34,7 @@ struct PassContext {
   Progress* progress = nullptr;            // null: no progress display
   TileRecords* tile_records = nullptr;     // deterministic pass: this tile's records; null: free mode
   SampleCounts* samples_taken = nullptr;  // camera samples of each pixel (row-major); null: not kept
+  const std::atomic<bool>* cancel = nullptr;  // set: the remaining tiles are skipped; null: never
 };
 
 struct Tile {

@@ -27,6 +27,8 @@ void run_pass(const PassContext& pass) {
   tbb::parallel_for(tbb::blocked_range<size_t>(0, tiles.size(), 1),
                     [&](const tbb::blocked_range<size_t>& range) {
                       for (size_t i = range.begin(); i != range.end(); ++i) {
+                        // Relaxed: a request to stop early; nothing is published through the flag.
+                        if (pass.cancel && pass.cancel->load(std::memory_order_relaxed)) return;
                         trace_tile(pass, tiles[i]);
                         if (pass.progress) pass.progress->advance();
                       }

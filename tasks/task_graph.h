@@ -1,7 +1,8 @@
 /*
  * task_graph.h: one rendering pass as a TBB task graph. Every tile is a tile-trace task; a
  * cache miss inside one spawns the irradiance-evaluate tasks (hemisphere rows) and then the
- * cache-insert step. Work stealing balances tiles across the arena's threads.
+ * cache-insert step. Work stealing balances tiles across the arena's threads. A tile runs
+ * whole or not at all: a cancelled pass (PassContext::cancel) leaves no half-computed record.
  */
 #pragma once
 #include <vector>

@@ -13,6 +13,7 @@
 
 #include "cache/octree.h"
 #include "cli/render_command.h"
+#include "cli/view_command.h"
 #include "core/error.h"
 #include "core/module.h"
 #include "render/cluster.h"
@@ -50,6 +51,21 @@ int report_error(const char* what) {
 // Runs the render on this process's rank, turning every exception into one error line and exit
 // status 1. Past the ranks' agreement that the setup succeeded (render_command.cpp's settle), a
 // failure on one rank of several ends all of them at once: the others would wait for it forever.
+// `icrender view`: one process, no ranks; every failure before it listens is one error line.
+int run_view_reporting_errors(const ViewOptions& o) {
+  try {
+    return run_view(o);
+  } catch (const InputError& e) {
+    return report_error(e.what());
+  } catch (const CacheFull& e) {
+    return report_error(("--cache-mb " + std::to_string(o.render.cache_mb) + ": " + e.what() + "; raise --cache-mb").c_str());
+  } catch (const std::bad_alloc&) {
+    return report_error("out of memory");
+  } catch (const std::exception& e) {
+    return report_error(e.what());
+  }
+}
+
 int run_reporting_errors(const Options& o) {
   std::unique_ptr<Cluster> cluster;
   const auto fail_all = [&](int status) {
@@ -79,8 +95,8 @@ int run_reporting_errors(const Options& o) {
 }  // namespace
 
 int run_command_line(int argc, char** argv) {
-  if (argc >= 2 && argv[1][0] != '-' && std::strcmp(argv[1], "render") != 0) {
-    std::fprintf(stderr, "icrender: error: unknown command '%s' (expected: render; see --help)\n", one_line(argv[1]).c_str());
+  if (argc >= 2 && argv[1][0] != '-' && std::strcmp(argv[1], "render") != 0 && std::strcmp(argv[1], "view") != 0) {
+    std::fprintf(stderr, "icrender: error: unknown command '%s' (expected: render or view; see --help)\n", one_line(argv[1]).c_str());
     return 2;
   }
   CLI::App app{"icrender: global illumination through a shared irradiance cache"};
@@ -89,11 +105,15 @@ int run_command_line(int argc, char** argv) {
   app.failure_message(parse_failure_line);
   Options o;
   add_render_options(*app.add_subcommand("render", "render a scene file to an image"), o);
+  ViewOptions view;
+  CLI::App* view_command = app.add_subcommand("view", "look around a scene in the browser while it renders");
+  add_view_options(*view_command, view);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);  // 0 for --help and --version
   }
+  if (view_command->parsed()) return run_view_reporting_errors(view);
   return run_reporting_errors(o);
 }
 

@@ -74,6 +74,7 @@ Film Renderer::render_frame_in_arena(RenderStats& stats) {
                           options_.tile, &thread_stats, &progress};
   samples_taken_.assign(film.pixels.size(), 0);
   final_pass.samples_taken = &samples_taken_;
+  final_pass.cancel = cancel_;
 
   const bool overture = cache_ && settings.overture && settings.bounces > 0;
   const auto start = Clock::now();

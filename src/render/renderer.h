@@ -10,6 +10,7 @@
  * for any thread count and variant) or free (threads share records the moment they exist).
  */
 #pragma once
+#include <atomic>
 #include <memory>
 
 #include "cache/cache.h"
@@ -40,6 +41,13 @@ class Renderer {
   Film render_frame(RenderStats& stats);
   // Moves the camera for the next frame (animations); the cache stays.
   void set_camera(const CameraDesc& camera);
+  // The next frames' sampling (spp, noise threshold, radius clamps in pixels, overture): the
+  // viewer's progressive passes. What the cache was built for (gi, bounces, accuracy, error
+  // metric) must stay: a change of those needs a new Renderer.
+  void set_sampling(const RenderSettings& settings) { settings_ = settings; }
+  // While the flag is set, a frame skips its remaining tiles and returns what it has (the
+  // viewer's camera moves); null: frames always finish.
+  void set_cancel(const std::atomic<bool>* cancel) { cancel_ = cancel; }
   IrradianceCache* cache() { return cache_.get(); }
   const Accel& accel() const { return *accel_; }
   // While set, every ray of the renders is also logged (--record-rays; perf/raylimit).
@@ -66,6 +74,7 @@ class Renderer {
   Cluster* cluster_ = nullptr;
   double accel_seconds_ = 0;
   SampleCounts samples_taken_;
+  const std::atomic<bool>* cancel_ = nullptr;
 };
 
 }  // namespace icr

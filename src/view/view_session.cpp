@@ -1,0 +1,302 @@
+/*
+ * view_session.cpp: see view_session.h.
+ */
+#include "view/view_session.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/clock.h"
+#include "core/error.h"
+#include "view/camera_json.h"
+#include "view/png_encode.h"
+
+namespace icr::view {
+namespace {
+
+using json = nlohmann::json;
+
+// The first pass's resolution divisor: a quarter of the image, a half of a small one.
+int first_pass_divisor(const CameraDesc& camera) { return camera.width >= 320 ? 4 : camera.width >= 80 ? 2 : 1; }
+
+const char* gi_name(GiMode gi) { return gi == GiMode::none ? "none" : gi == GiMode::ic ? "ic" : "path"; }
+
+json settings_to_json(const RenderSettings& s) {
+  return {{"gi", gi_name(s.gi)},
+          {"bounces", s.bounces},
+          {"accuracy", s.accuracy_in_use()},
+          {"noise_threshold", s.noise_threshold},
+          {"spp", s.samples_per_pixel()}};
+}
+
+double read_number(const json& v, const char* field, double lo, double hi) {
+  if (!v.is_number()) fail(std::string("settings.") + field + ": expected a number");
+  const double d = v.get<double>();
+  if (!std::isfinite(d) || d < lo || d > hi)
+    fail(std::string("settings.") + field + ": must be in [" + std::to_string(lo).substr(0, 6) + ", " +
+         std::to_string(hi).substr(0, 6) + "]");
+  return d;
+}
+
+// Grey levels of the samples each pixel took, white at the pass's most.
+std::string samples_png(int width, int height, const SampleCounts& counts, int most) {
+  if (counts.size() != size_t(width) * size_t(height) || most < 1) return {};
+  std::vector<uint8_t> rgb(counts.size() * 3);
+  for (size_t i = 0; i < counts.size(); ++i) {
+    const auto v = uint8_t(std::lround(255.0 * std::min(1.0, double(counts[i]) / double(most))));
+    rgb[3 * i] = rgb[3 * i + 1] = rgb[3 * i + 2] = v;
+  }
+  return encode_png(width, height, rgb);
+}
+
+}  // namespace
+
+ViewSession::ViewSession(const Scene& scene, const SceneDesc& desc, const RenderOptions& options)
+    : scene_(scene), desc_(desc), options_(options), camera_(desc.camera), settings_(desc.render) {
+  renderer_ = std::make_unique<Renderer>(scene_, desc_, options_);
+  renderer_->set_cancel(&cancel_);
+  accuracy_ = settings_.accuracy_in_use();
+  view_start_ = std::chrono::steady_clock::now();
+}
+
+ViewSession::~ViewSession() { stop(); }
+
+void ViewSession::start() { thread_ = std::thread([this] { run(); }); }
+
+void ViewSession::stop() {
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+  }
+  cancel_.store(true, std::memory_order_relaxed);  // relaxed: see the member's comment
+  changed_.notify_all();
+  if (thread_.joinable()) thread_.join();
+}
+
+CameraDesc ViewSession::camera() const {
+  std::lock_guard lock(mutex_);
+  return camera_;
+}
+
+void ViewSession::set_camera(const CameraDesc& camera) {
+  {
+    std::lock_guard lock(mutex_);
+    camera_ = camera;
+    camera_.width = desc_.camera.width;
+    camera_.height = desc_.camera.height;
+    ++view_seq_;
+    view_start_ = std::chrono::steady_clock::now();
+  }
+  cancel_.store(true, std::memory_order_relaxed);  // relaxed: see the member's comment
+  changed_.notify_all();
+}
+
+RenderSettings ViewSession::settings() const {
+  std::lock_guard lock(mutex_);
+  return settings_;
+}
+
+json ViewSession::apply_settings(const std::string& body) {
+  const json j = json::parse(body, nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded()) fail("settings: malformed JSON");
+  if (!j.is_object()) fail("settings: expected a JSON object");
+  RenderSettings s = settings();
+  std::string cleared;  // the fields that invalidate the cache
+  for (const auto& [key, value] : j.items()) {
+    if (key == "gi") {
+      if (!value.is_string() || (value != "none" && value != "ic" && value != "path"))
+        fail("settings.gi: expected \"none\", \"ic\" or \"path\"");
+      const GiMode gi = value == "none" ? GiMode::none : value == "ic" ? GiMode::ic : GiMode::path;
+      if (gi != s.gi) cleared += cleared.empty() ? "gi" : ", gi";
+      s.gi = gi;
+    } else if (key == "bounces") {
+      if (!value.is_number_integer() || value.get<int64_t>() < 0 || value.get<int64_t>() > 16)
+        fail("settings.bounces: expected an integer in [0, 16]");
+      if (int(value.get<int64_t>()) != s.bounces) cleared += cleared.empty() ? "bounces" : ", bounces";
+      s.bounces = int(value.get<int64_t>());
+    } else if (key == "accuracy") {
+      const float a = float(read_number(value, "accuracy", 1e-4, 2.0));
+      if (a != s.accuracy_in_use()) cleared += cleared.empty() ? "accuracy" : ", accuracy";
+      s.accuracy = a;
+    } else if (key == "noise_threshold") {
+      s.noise_threshold = float(read_number(value, "noise_threshold", 0.0, 1.0));
+    } else {
+      fail("settings: unknown field '" + one_line(key.substr(0, 40)) + "' (expected gi, bounces, accuracy, noise_threshold)");
+    }
+  }
+  json answer;
+  {
+    std::lock_guard lock(mutex_);
+    const bool had_cache = settings_.gi == GiMode::ic;
+    settings_ = s;
+    ++view_seq_;
+    view_start_ = std::chrono::steady_clock::now();
+    if (!cleared.empty()) {
+      rebuild_ = true;
+      cache_note_ = cleared + " changed: " + (had_cache ? "the cache was cleared" : "a new cache starts");
+    }
+    answer = {{"cache_cleared", !cleared.empty()}, {"message", cleared.empty() ? "the cache is kept" : cache_note_},
+              {"settings", settings_to_json(settings_)}};
+  }
+  cancel_.store(true, std::memory_order_relaxed);  // relaxed: see the member's comment
+  changed_.notify_all();
+  return answer;
+}
+
+std::shared_ptr<const ViewImage> ViewSession::latest() const {
+  std::lock_guard lock(mutex_);
+  return latest_;
+}
+
+std::shared_ptr<const ViewImage> ViewSession::wait_image(uint64_t after, std::chrono::milliseconds timeout) const {
+  std::unique_lock lock(mutex_);
+  changed_.wait_for(lock, timeout, [&] { return stopping_ || (latest_ && latest_->id > after); });
+  return latest_;
+}
+
+json ViewSession::state() const {
+  std::lock_guard lock(mutex_);
+  json s = {{"image", latest_ ? latest_->id : 0},
+            {"pass", latest_ ? latest_->pass : 0},
+            {"passes", kPasses},
+            {"spp", latest_ ? latest_->spp : 0},
+            {"render_s", latest_ ? latest_->render_s : 0.0},
+            {"view_s", latest_ ? latest_->view_s : 0.0},
+            {"lookups", latest_ ? latest_->lookups : 0},
+            {"records", records_},
+            {"records_reused", records_at_view_},
+            {"records_new", records_ - std::min(records_, records_at_view_)},
+            {"views", views_},
+            {"rendering", rendering_},
+            {"pass_in_flight", pass_in_flight_},
+            {"camera", camera_to_json(camera_)},
+            {"image_camera", latest_ ? camera_to_json(latest_->camera) : json()},
+            {"width", latest_ && latest_->film ? latest_->film->width : 0},
+            {"height", latest_ && latest_->film ? latest_->film->height : 0},
+            {"settings", settings_to_json(settings_)},
+            {"cache_note", cache_note_}};
+  return s;
+}
+
+std::string ViewSession::records_json(size_t limit) const {
+  std::lock_guard lock(mutex_);
+  const size_t count = record_dots_.size() / 4;
+  const size_t step = std::max<size_t>(1, (count + limit - 1) / std::max<size_t>(1, limit));
+  json records = json::array();
+  for (size_t i = 0; i < count; i += step)
+    records.push_back({record_dots_[4 * i], record_dots_[4 * i + 1], record_dots_[4 * i + 2], record_dots_[4 * i + 3]});
+  return json{{"accuracy", accuracy_}, {"count", count}, {"records", records}}.dump();
+}
+
+ViewSession::Pass ViewSession::pass_setup(int pass, const CameraDesc& camera, const RenderSettings& settings) const {
+  Pass p{camera, settings};
+  p.settings.overture = false;  // the first pass primes the cache, as the overture would
+  if (pass == 1) {
+    const int d = first_pass_divisor(camera);
+    p.camera.width = std::max(1, camera.width / d);
+    p.camera.height = std::max(1, camera.height / d);
+    p.settings.samples_per_pixel() = 1;
+    p.settings.noise_threshold = 0;
+    p.settings.min_spacing_px = settings.min_spacing_px / float(d);  // the same world-space clamps
+    p.settings.max_spacing_px = settings.max_spacing_px / float(d);
+  } else if (pass == 2) {
+    p.settings.samples_per_pixel() = std::min(4, settings.samples_per_pixel());
+    p.settings.noise_threshold = 0;
+  }
+  return p;
+}
+
+void ViewSession::run() {
+  uint64_t view = 0;   // the view whose passes run
+  int next_pass = 1;
+  while (true) {
+    Pass pass;
+    int index = 0;
+    bool rebuild = false;
+    RenderSettings settings;
+    {
+      std::unique_lock lock(mutex_);
+      changed_.wait(lock, [&] { return stopping_ || view != view_seq_ || next_pass <= kPasses; });
+      if (stopping_) break;
+      if (view != view_seq_) {
+        view = view_seq_;
+        next_pass = 1;
+        rebuild = rebuild_;
+        rebuild_ = false;
+        records_at_view_ = rebuild ? 0 : records_;
+        ++views_;
+      }
+      // Reset under the lock: a request after this point sets it again and bumps view_seq_.
+      cancel_.store(false, std::memory_order_relaxed);  // relaxed: see the member's comment
+      index = next_pass;
+      settings = settings_;
+      pass = pass_setup(index, camera_, settings_);
+      rendering_ = true;
+      pass_in_flight_ = index;
+    }
+    if (rebuild) {
+      SceneDesc desc = desc_;
+      desc.render = settings;
+      renderer_.reset();  // the old cache's memory goes first
+      renderer_ = std::make_unique<Renderer>(scene_, desc, options_);
+      renderer_->set_cancel(&cancel_);
+      std::lock_guard lock(mutex_);
+      records_ = 0;
+      record_dots_.clear();
+      accuracy_ = settings.accuracy_in_use();
+    }
+    renderer_->set_camera(pass.camera);
+    renderer_->set_sampling(pass.settings);
+    RenderStats stats;
+    Film film = renderer_->render_frame(stats);
+    snapshot_records();
+    std::unique_lock lock(mutex_);
+    rendering_ = false;
+    pass_in_flight_ = 0;
+    if (view != view_seq_ || stopping_) continue;  // cancelled, or overtaken by a newer request
+    lock.unlock();
+    if (publish(pass, index, std::move(film), stats, view)) ++next_pass;
+  }
+}
+
+void ViewSession::snapshot_records() {
+  IrradianceCache* cache = renderer_->cache();
+  std::vector<float> dots;
+  uint64_t count = 0;
+  if (cache) {
+    const Octree& tree = cache->global();
+    tree.for_each_record([&](uint32_t id) {
+      const Record r = tree.record(id);
+      ++count;
+      if (r.level != 0) return;
+      dots.insert(dots.end(), {r.position.x, r.position.y, r.position.z, r.radius});
+    });
+  }
+  std::lock_guard lock(mutex_);
+  records_ = count;
+  record_dots_ = std::move(dots);
+}
+
+bool ViewSession::publish(const Pass& pass, int index, Film film, const RenderStats& stats, uint64_t view) {
+  auto image = std::make_shared<ViewImage>();
+  image->pass = index;
+  image->spp = pass.settings.samples_per_pixel();
+  image->render_s = stats.render_s;
+  image->lookups = stats.totals.lookups;
+  image->records_created = stats.totals.records_created;
+  image->camera = pass.camera;
+  image->png = encode_png(film.width, film.height, film_to_srgb8(film));
+  image->spp_png = samples_png(film.width, film.height, renderer_->samples_taken(), image->spp);
+  image->film = std::make_shared<const Film>(std::move(film));
+  {
+    std::lock_guard lock(mutex_);
+    if (view != view_seq_) return false;  // a request came while the image was encoded
+    image->view_s = seconds_since(view_start_);
+    image->id = ++images_;
+    latest_ = std::move(image);
+  }
+  changed_.notify_all();
+  return true;
+}
+
+}  // namespace icr::view

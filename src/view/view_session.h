@@ -1,0 +1,117 @@
+/*
+ * view_session.h: the viewer's renders. One thread owns a Renderer (and so one irradiance
+ * cache) and renders the current view in progressive passes:
+ *   pass 1  a quarter of the resolution (half below 320 pixels wide), 1 sample per pixel, the
+ *           radius clamps scaled so that its records are those of a full-resolution overture;
+ *   pass 2  full resolution, up to 4 samples per pixel;
+ *   pass 3  full resolution at the settings' samples and noise threshold (icrender render's
+ *           final pass over a primed cache).
+ * Then it waits. A camera or settings request cancels the pass in flight between tiles
+ * (Renderer::set_cancel) and starts again at pass 1; the latest request wins. Records are world
+ * space, so the cache lives on across camera moves; a change of gi, bounces or accuracy needs a
+ * new cache, and the session makes one (saying so in the answer and in the state).
+ *
+ * Inputs: the loaded Scene (outlives the session), its SceneDesc (camera and settings after
+ * the command line's overrides) and the RenderOptions (threads, variant, tile, memory cap).
+ * Every method is thread-safe; the HTTP threads call them.
+ */
+#pragma once
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "render/renderer.h"
+#include "scene/scene.h"
+#include "scene/scene_desc.h"
+
+namespace icr::view {
+
+// One finished pass: what GET /image.png and /state show.
+struct ViewImage {
+  uint64_t id = 0;              // 1, 2, ... in the order passes finished
+  int pass = 0;                 // 1-based, of kPasses
+  int spp = 0;                  // the most samples a pixel of the pass took
+  double render_s = 0;          // the pass's render time
+  double view_s = 0;            // from the view's request to this image
+  uint64_t lookups = 0, records_created = 0;
+  CameraDesc camera;
+  std::shared_ptr<const Film> film;
+  std::string png;              // sRGB PNG of the film
+  std::string spp_png;          // samples per pixel as grey levels (white: the pass's most)
+};
+
+class ViewSession {
+ public:
+  static constexpr int kPasses = 3;
+  ViewSession(const Scene& scene, const SceneDesc& desc, const RenderOptions& options);
+  ~ViewSession();  // stop()
+  void start();
+  // Cancels the pass in flight and ends the render thread; idempotent.
+  void stop();
+
+  // The current camera; set_camera restarts the passes (the image size stays the scene's).
+  CameraDesc camera() const;
+  void set_camera(const CameraDesc& camera);
+  // Applies {"gi", "bounces", "accuracy", "noise_threshold"} (each optional); throws
+  // InputError naming the bad field. Returns {"cache_cleared": bool, "message": text}.
+  nlohmann::json apply_settings(const std::string& body);
+  RenderSettings settings() const;
+
+  // The latest image (null before the first); wait_image waits up to `timeout` for one newer
+  // than `after` (or the stop) and returns the latest either way.
+  std::shared_ptr<const ViewImage> latest() const;
+  std::shared_ptr<const ViewImage> wait_image(uint64_t after, std::chrono::milliseconds timeout) const;
+  // The GET /state document.
+  nlohmann::json state() const;
+  // Camera-hit records of the cache after the latest pass as JSON {"accuracy": a, "records":
+  // [[x, y, z, radius], ...]}, at most `limit` of them (evenly thinned).
+  std::string records_json(size_t limit) const;
+
+ private:
+  struct Pass {
+    CameraDesc camera;
+    RenderSettings settings;
+  };
+  void run();
+  Pass pass_setup(int pass, const CameraDesc& camera, const RenderSettings& settings) const;
+  // Makes the pass's image the latest unless a newer request came; false then.
+  bool publish(const Pass& pass, int index, Film film, const RenderStats& stats, uint64_t view);
+  void snapshot_records();
+
+  const Scene& scene_;
+  SceneDesc desc_;
+  RenderOptions options_;
+  std::unique_ptr<Renderer> renderer_;  // the render thread's, but for its first construction
+
+  mutable std::mutex mutex_;
+  mutable std::condition_variable changed_;
+  CameraDesc camera_;
+  RenderSettings settings_;
+  uint64_t view_seq_ = 1;          // bumped by every camera or settings request
+  bool rebuild_ = false;           // the next view needs a new cache
+  std::string cache_note_;         // why the cache was last cleared
+  bool stopping_ = false;
+  std::shared_ptr<const ViewImage> latest_;
+  uint64_t images_ = 0;
+  bool rendering_ = false;
+  int pass_in_flight_ = 0;
+  uint64_t records_ = 0, records_at_view_ = 0, views_ = 0;
+  std::chrono::steady_clock::time_point view_start_;
+  std::vector<float> record_dots_;  // x, y, z, radius per camera-hit record
+  float accuracy_ = 0;
+  // Set by a request to end the pass in flight. Relaxed everywhere: it only stops work early;
+  // what the render thread then reads (the new camera) is guarded by mutex_.
+  std::atomic<bool> cancel_{false};
+  std::thread thread_;
+};
+
+}  // namespace icr::view
