@@ -52,3 +52,5 @@ if(NOT (ICRENDER_TSAN OR ICRENDER_ASAN OR ICRENDER_FUZZ) AND NOT CMAKE_BUILD_TYP
   set_tests_properties(install PROPERTIES LABELS install RUN_SERIAL ON TIMEOUT 300
                        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()
+icr_test(test_view_contract LABELS cli view TIMEOUT 120)
+target_link_libraries(test_view_contract PRIVATE PkgConfig::HTTPLIB)

@@ -27,10 +27,22 @@ Vec3 read_vec3(const json& v, const char* field) {
 
 }  // namespace
 
+json parse_object(const std::string& body, const std::string& what) {
+  json j;
+  try {
+    j = json::parse(body);
+  } catch (const json::exception& e) {
+    std::string reason = e.what();  // "[json.exception.parse_error.101] parse error at ..."
+    if (reason.rfind("[json.exception.", 0) == 0 && reason.find("] ") != std::string::npos)
+      reason = reason.substr(reason.find("] ") + 2);
+    fail(what + ": malformed JSON: " + one_line(reason.substr(0, 160)));
+  }
+  if (!j.is_object()) fail(what + ": expected a JSON object");
+  return j;
+}
+
 CameraDesc camera_from_json(const std::string& body, const CameraDesc& current) {
-  const json j = json::parse(body, nullptr, /*allow_exceptions=*/false);
-  if (j.is_discarded()) fail("camera: malformed JSON");
-  if (!j.is_object()) fail("camera: expected a JSON object");
+  const json j = parse_object(body, "camera");
   CameraDesc c = current;
   for (const auto& [key, value] : j.items()) {
     if (key == "eye") {

@@ -16,6 +16,10 @@
 
 namespace icr::view {
 
+// A request body as a JSON object; throws InputError "WHAT: malformed JSON: ..." (nlohmann's
+// reason: where it stopped, or the number that overflowed) or "WHAT: expected a JSON object".
+nlohmann::json parse_object(const std::string& body, const std::string& what);
+
 // `current` with the body's fields applied; the image size is never changed by a body.
 CameraDesc camera_from_json(const std::string& body, const CameraDesc& current);
 

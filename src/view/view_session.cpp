@@ -97,9 +97,7 @@ RenderSettings ViewSession::settings() const {
 }
 
 json ViewSession::apply_settings(const std::string& body) {
-  const json j = json::parse(body, nullptr, /*allow_exceptions=*/false);
-  if (j.is_discarded()) fail("settings: malformed JSON");
-  if (!j.is_object()) fail("settings: expected a JSON object");
+  const json j = parse_object(body, "settings");
   RenderSettings s = settings();
   std::string cleared;  // the fields that invalidate the cache
   for (const auto& [key, value] : j.items()) {

@@ -1,0 +1,257 @@
+/*
+ * test_view_contract.cpp: the HTTP contract of `icrender view` (README.md), against the real
+ * executable on the benchmark Cornell box at 150x100: the stdout line and --port 0, every
+ * endpoint, good and bad cameras (400 with one line naming the field), that the image changes
+ * after a move and the moved view reuses the cache's records, a settings change that clears the
+ * cache, saving into --out-dir, 1,000 malformed requests after which it still answers and
+ * renders, and SIGTERM stopping it within a second with no file left behind.
+ */
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <thread>
+
+#include <gtest/gtest.h>
+#include <httplib.h>
+#include <nlohmann/json.hpp>
+
+#include "support.h"
+#include "view_support.h"
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+using namespace std::chrono_literals;
+
+namespace icr::test {
+namespace {
+
+constexpr int kPasses = 3;  // the viewer's passes (view/view_session.h)
+
+// The PNG's width and height from its IHDR chunk; {0, 0} when it is not a PNG.
+std::pair<int, int> png_size(const std::string& png) {
+  if (png.size() < 24 || png.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0 || png.compare(12, 4, "IHDR") != 0) return {0, 0};
+  const auto be32 = [&](size_t at) {
+    return int((uint8_t(png[at]) << 24) | (uint8_t(png[at + 1]) << 16) | (uint8_t(png[at + 2]) << 8) | uint8_t(png[at + 3]));
+  };
+  return {be32(16), be32(20)};
+}
+
+class ViewContract : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    root_ = fs::temp_directory_path() / ("icr_view_contract_" + std::to_string(getpid()));
+    fs::remove_all(root_);
+    fs::create_directories(root_ / "cwd");
+    fs::create_directories(root_ / "out");
+    const std::string scene = (source_dir() / "scenes" / "cornell.json").string();
+    process_ = std::make_unique<ViewProcess>(
+        ICRENDER_BIN,
+        std::vector<std::string>{scene, "--port", "0", "--width", "150", "--height", "100", "--spp", "4", "--out-dir",
+                                 (root_ / "out").string()},
+        root_ / "cwd", root_ / "stderr.txt");
+    line_ = process_->first_line(20s);
+    port_ = view_port(line_);
+    if (port_) client_ = std::make_unique<httplib::Client>("127.0.0.1", port_);
+    if (client_) client_->set_read_timeout(5, 0);
+  }
+  static void TearDownTestSuite() {
+    client_.reset();
+    process_.reset();
+    fs::remove_all(root_);
+  }
+  void SetUp() override { ASSERT_NE(port_, 0) << "no URL line on stdout, got: '" << line_ << "'"; }
+
+  static json state(uint64_t after = 0) {
+    auto r = client_->Get(after ? "/state?after=" + std::to_string(after) : "/state");
+    if (!r || r->status != 200) return json();
+    return json::parse(r->body, nullptr, false);
+  }
+  // Waits until the latest image is pass `pass` of a view whose eye is `eye` (or 20 s).
+  static json wait_for(int pass, const json& eye) {
+    const auto end = std::chrono::steady_clock::now() + 20s;
+    json s = state();
+    while (std::chrono::steady_clock::now() < end) {
+      if (s.is_object() && s["pass"] == pass && s["image_camera"]["eye"] == eye) return s;
+      s = state(s.value("image", uint64_t(0)));
+    }
+    return s;
+  }
+  static std::string image() {
+    auto r = client_->Get("/image.png");
+    return r && r->status == 200 ? r->body : std::string();
+  }
+
+  static inline fs::path root_;
+  static inline std::unique_ptr<ViewProcess> process_;
+  static inline std::unique_ptr<httplib::Client> client_;
+  static inline std::string line_;
+  static inline int port_ = 0;
+};
+
+TEST_F(ViewContract, ServesThePageAndItsScript) {
+  auto page = client_->Get("/");
+  ASSERT_TRUE(page);
+  EXPECT_EQ(page->status, 200);
+  EXPECT_EQ(page->get_header_value("Content-Type").rfind("text/html", 0), 0u);
+  EXPECT_NE(page->body.find("viewer.js"), std::string::npos);
+  auto script = client_->Get("/viewer.js");
+  ASSERT_TRUE(script);
+  EXPECT_EQ(script->status, 200);
+  EXPECT_NE(script->body.find("/camera"), std::string::npos);
+  // No request names a file: paths outside the embedded page are unknown.
+  for (const char* path : {"/../CMakeLists.txt", "/etc/passwd", "/%2e%2e/README.md", "/index.html/../x", "/scenes/cornell.json"}) {
+    auto r = client_->Get(path);
+    ASSERT_TRUE(r) << path;
+    EXPECT_EQ(r->status, 404) << path;
+  }
+}
+
+TEST_F(ViewContract, StateAndImageOfTheFirstView) {
+  const json s = wait_for(kPasses, json{278.0, 273.0, -800.0});
+  ASSERT_TRUE(s.is_object());
+  for (const char* key : {"pass", "spp", "records", "records_reused", "camera", "render_s"}) EXPECT_TRUE(s.contains(key)) << key;
+  for (const char* key : {"eye", "look_at", "up", "fov"}) EXPECT_TRUE(s["camera"].contains(key)) << key;
+  EXPECT_EQ(s["spp"], 4);
+  EXPECT_GT(s["records"].get<int>(), 100);
+  EXPECT_EQ(s["records_reused"], 0);
+  EXPECT_GT(s["render_s"].get<double>(), 0.0);
+  EXPECT_EQ(s["can_save"], true);
+  const std::string png = image();
+  EXPECT_EQ(png_size(png), std::make_pair(150, 100));
+}
+
+TEST_F(ViewContract, SceneJsonHoldsTheCurrentCamera) {
+  auto r = client_->Get("/scene.json");
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 200);
+  const json scene = json::parse(r->body, nullptr, false);
+  ASSERT_TRUE(scene.is_object());
+  EXPECT_EQ(scene["camera"]["eye"], state()["camera"]["eye"]);
+  EXPECT_TRUE(fs::exists(scene["meshes"][0]["file"].get<std::string>()));
+}
+
+TEST_F(ViewContract, BadCamerasAnswer400NamingTheField) {
+  const std::pair<const char*, const char*> cases[] = {
+      {R"({"eye": [1, 2]})", "camera.eye"},
+      {R"({"eye": [1, "a", 3]})", "camera.eye"},
+      {R"({"eye": [1e999, 0, 0]})", "1e999"},
+      {R"({"look_at": "there"})", "camera.look_at"},
+      {R"({"look_at": [278, 273, -800]})", "camera.look_at"},  // at the eye
+      {R"({"up": [0, 0, 0]})", "camera.up"},
+      {R"({"up": [0, 0, 1]})", "camera.up"},                  // along the view
+      {R"({"fov": 500})", "camera.fov"},
+      {R"({"fov": "wide"})", "camera.fov"},
+      {R"({"zoom": 2})", "zoom"},
+      {R"([1, 2, 3])", "JSON object"},
+      {R"({"eye": [1, 2, 3])", "malformed JSON"},
+      {"", "malformed JSON"},
+  };
+  for (const auto& [body, field] : cases) {
+    auto r = client_->Post("/camera", body, "application/json");
+    ASSERT_TRUE(r) << body;
+    EXPECT_EQ(r->status, 400) << body;
+    EXPECT_NE(r->body.find(field), std::string::npos) << body << " -> " << r->body;
+    EXPECT_EQ(r->body.find('\n'), r->body.size() - 1) << "one line: " << r->body;
+  }
+  EXPECT_EQ(state()["camera"]["eye"], (json{278.0, 273.0, -800.0})) << "a refused camera changes nothing";
+}
+
+TEST_F(ViewContract, AMoveChangesTheImageAndReusesRecords) {
+  const json before = wait_for(kPasses, json{278.0, 273.0, -800.0});
+  const std::string old_image = image();
+  auto r = client_->Post("/camera", R"({"eye": [420, 300, -760]})", "application/json");
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 200) << r->body;
+  const json first = wait_for(1, json{420.0, 300.0, -760.0});
+  EXPECT_EQ(first["pass"], 1) << first.dump();
+  const json moved = wait_for(kPasses, json{420.0, 300.0, -760.0});
+  ASSERT_EQ(moved["pass"], kPasses) << moved.dump();
+  EXPECT_EQ(moved["records_reused"], before["records"]) << "the move started from the first view's cache";
+  EXPECT_LT(moved["records_new"].get<int>(), before["records"].get<int>()) << "a small move needs fewer records than a new view";
+  const std::string new_image = image();
+  EXPECT_EQ(png_size(new_image), std::make_pair(150, 100));
+  EXPECT_NE(new_image, old_image);
+}
+
+TEST_F(ViewContract, LatestCameraWins) {
+  for (int i = 0; i < 20; ++i) {
+    const std::string body = "{\"eye\": [" + std::to_string(300 + i) + ", 280, -780]}";
+    ASSERT_EQ(client_->Post("/camera", body, "application/json")->status, 200);
+  }
+  const json s = wait_for(kPasses, json{319.0, 280.0, -780.0});
+  EXPECT_EQ(s["image_camera"]["eye"], (json{319.0, 280.0, -780.0})) << s.dump();
+}
+
+TEST_F(ViewContract, SettingsThatInvalidateTheCacheClearIt) {
+  auto bad = client_->Post("/settings", R"({"bounces": 99})", "application/json");
+  ASSERT_TRUE(bad);
+  EXPECT_EQ(bad->status, 400);
+  EXPECT_NE(bad->body.find("settings.bounces"), std::string::npos) << bad->body;
+  auto kept = client_->Post("/settings", R"({"noise_threshold": 0.1})", "application/json");
+  ASSERT_TRUE(kept);
+  ASSERT_EQ(kept->status, 200);
+  EXPECT_EQ(json::parse(kept->body)["cache_cleared"], false);
+  auto cleared = client_->Post("/settings", R"({"bounces": 2})", "application/json");
+  ASSERT_TRUE(cleared);
+  ASSERT_EQ(cleared->status, 200);
+  const json answer = json::parse(cleared->body);
+  EXPECT_EQ(answer["cache_cleared"], true);
+  EXPECT_NE(answer["message"].get<std::string>().find("cache was cleared"), std::string::npos);
+  const json s = wait_for(1, state()["camera"]["eye"]);
+  EXPECT_EQ(s["records_reused"], 0) << s.dump();
+  EXPECT_EQ(s["settings"]["bounces"], 2);
+}
+
+TEST_F(ViewContract, SavesIntoTheOutputFolderUnderItsOwnNames) {
+  auto r = client_->Post("/save", "", "application/json");
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 200) << r->body;
+  EXPECT_TRUE(fs::exists(root_ / "out" / "view-0001.png"));
+  EXPECT_TRUE(fs::exists(root_ / "out" / "view-0001.exr"));
+}
+
+TEST_F(ViewContract, AThousandMalformedRequestsLeaveItAnsweringAndRendering) {
+  const std::string huge(200 * 1024, '{');
+  int refused = 0;
+  for (int i = 0; i < 1000; ++i) {
+    const auto send = [&]() -> httplib::Result {
+      switch (i % 8) {
+        case 0: return client_->Post("/camera", "{\"eye\": [1, 2,", "application/json");
+        case 1: return client_->Post("/camera", huge, "application/json");
+        case 2: return client_->Post("/camera", R"({"eye": [NaN, 0, 0]})", "application/json");
+        case 3: return client_->Post("/camera", R"({"fov": -1e999})", "application/json");
+        case 4: return client_->Get("/no/such/path/" + std::to_string(i));
+        case 5: return client_->Post("/settings", R"({"gi": 3})", "application/json");
+        case 6: return client_->Delete("/camera");
+        default: return client_->Get("/state?after=x" + std::string(64, '9'));
+      }
+    };
+    const httplib::Result r = send();
+    if (r && r->status >= 400) ++refused;
+  }
+  EXPECT_GE(refused, 870) << "every malformed request but the ?after ones is refused";
+  EXPECT_TRUE(process_->running());
+  auto r = client_->Post("/camera", R"({"eye": [250, 260, -820]})", "application/json");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 200);
+  const json s = wait_for(1, json{250.0, 260.0, -820.0});
+  EXPECT_EQ(s["image_camera"]["eye"], (json{250.0, 260.0, -820.0})) << "still rendering";
+}
+
+TEST_F(ViewContract, SigtermStopsItWithinASecondLeavingNoFile) {
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_EQ(process_->stop(SIGTERM, 1000ms), 0);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
+  EXPECT_TRUE(fs::is_empty(root_ / "cwd"));
+  size_t files = 0;
+  for (const auto& entry : fs::directory_iterator(root_ / "out")) {
+    ++files;
+    EXPECT_EQ(entry.path().filename().string().rfind("view-0001.", 0), 0u) << entry.path();
+  }
+  EXPECT_EQ(files, 2u) << "the saved image, no temporary file";
+}
+
+}  // namespace
+}  // namespace icr::test
