@@ -54,3 +54,6 @@ if(NOT (ICRENDER_TSAN OR ICRENDER_ASAN OR ICRENDER_FUZZ) AND NOT CMAKE_BUILD_TYP
 endif()
 icr_test(test_view_contract LABELS cli view TIMEOUT 120)
 target_link_libraries(test_view_contract PRIVATE PkgConfig::HTTPLIB)
+add_test(NAME test_view_browser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/run.sh $<TARGET_FILE:icrender>
+         ${PROJECT_SOURCE_DIR}/scenes/cornell.json ${CMAKE_CURRENT_BINARY_DIR}/view_browser.png)
+set_tests_properties(test_view_browser PROPERTIES LABELS "view;browser" TIMEOUT 90 SKIP_RETURN_CODE 77)
