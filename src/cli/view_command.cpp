@@ -89,9 +89,10 @@ int run_view(const ViewOptions& vo) {
   std::thread watcher([&] {
     int signal = 0;
     sigwait(&blocked.set, &signal);
-    // Relaxed: read after join below, which orders it.
+    // Relaxed: it only decides the message.
     if (serving.load(std::memory_order_relaxed) && !o.quiet)
       std::cerr << "icrender: stopping (" << (signal == SIGINT ? "SIGINT" : "SIGTERM") << ")\n";
+    session.stop();  // first: it wakes the requests that wait for an image
     server.stop();
   });
   server.run();

@@ -47,11 +47,12 @@ uint64_t after_param(const httplib::Request& req) {
 ViewServer::ViewServer(ViewSession& session, const SceneExport& scene, ServerConfig config)
     : session_(session), scene_(scene), config_(std::move(config)), server_(std::make_unique<httplib::Server>()) {
   server_->set_payload_max_length(kMaxBody);
-  server_->set_read_timeout(0, 500000);
+  server_->set_read_timeout(1, 0);
   server_->set_write_timeout(2, 0);
-  // A kept-alive connection ends unless its next request is already there: stop() then waits
-  // for no idle connection (httplib's workers finish their connections before it returns).
-  server_->set_keep_alive_timeout(0);
+  // One request per connection: no idle kept-alive connection holds a worker, so stop() (which
+  // waits for the workers) waits at most for a connection's first request, 1 s.
+  server_->set_keep_alive_max_count(1);
+  server_->set_keep_alive_timeout(1);
   server_->new_task_queue = [] { return new httplib::ThreadPool(8); };
   add_routes();
 }

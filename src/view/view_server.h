@@ -12,7 +12,7 @@
  *   POST /settings       {"gi", "bounces", "accuracy", "noise_threshold"}: 200 or 400
  *   POST /save           with an output folder: writes view-NNNN.png and .exr there (names
  *                        chosen here, never by the request); 404 without one
- * Request bodies are limited to 64 KiB, reads time out after 0.5 s, a failing handler answers
+ * Request bodies are limited to 64 KiB, reads time out after 1 s, a failing handler answers
  * 500 and the server goes on. No request names a file.
  */
 #pragma once

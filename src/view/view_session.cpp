@@ -160,6 +160,7 @@ json ViewSession::state() const {
             {"spp", latest_ ? latest_->spp : 0},
             {"render_s", latest_ ? latest_->render_s : 0.0},
             {"view_s", latest_ ? latest_->view_s : 0.0},
+            {"pass_render_s", pass_seconds_},
             {"lookups", latest_ ? latest_->lookups : 0},
             {"records", records_},
             {"records_reused", records_at_view_},
@@ -222,6 +223,7 @@ void ViewSession::run() {
         rebuild = rebuild_;
         rebuild_ = false;
         records_at_view_ = rebuild ? 0 : records_;
+        pass_seconds_.clear();
         ++views_;
       }
       // Reset under the lock: a request after this point sets it again and bumps view_seq_.
@@ -290,6 +292,7 @@ bool ViewSession::publish(const Pass& pass, int index, Film film, const RenderSt
     std::lock_guard lock(mutex_);
     if (view != view_seq_) return false;  // a request came while the image was encoded
     image->view_s = seconds_since(view_start_);
+    pass_seconds_.push_back(image->render_s);
     image->id = ++images_;
     latest_ = std::move(image);
   }

@@ -107,6 +107,7 @@ class ViewSession {
   uint64_t records_ = 0, records_at_view_ = 0, views_ = 0;
   std::chrono::steady_clock::time_point view_start_;
   std::vector<float> record_dots_;  // x, y, z, radius per camera-hit record
+  std::vector<double> pass_seconds_;  // render_s of the current view's finished passes
   float accuracy_ = 0;
   // Set by a request to end the pass in flight. Relaxed everywhere: it only stops work early;
   // what the render thread then reads (the new camera) is guarded by mutex_.
