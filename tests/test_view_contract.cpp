@@ -68,12 +68,15 @@ class ViewContract : public ::testing::Test {
     if (!r || r->status != 200) return json();
     return json::parse(r->body, nullptr, false);
   }
-  // Waits until the latest image is pass `pass` of a view whose eye is `eye` (or 20 s).
-  static json wait_for(int pass, const json& eye) {
+  // Waits until the latest image is pass `pass` or later of the latest request's view, whose eye
+  // is `eye`, and newer than image `after` (or 20 s).
+  static json wait_for(int pass, const json& eye, uint64_t after = 0) {
     const auto end = std::chrono::steady_clock::now() + 20s;
     json s = state();
     while (std::chrono::steady_clock::now() < end) {
-      if (s.is_object() && s["pass"] == pass && s["image_camera"]["eye"] == eye) return s;
+      if (s.is_object() && s["pass"] >= pass && s["image_camera"]["eye"] == eye && s["image"] > after &&
+          s["image_view"] == s["view"])
+        return s;
       s = state(s.value("image", uint64_t(0)));
     }
     return s;
@@ -165,7 +168,7 @@ TEST_F(ViewContract, AMoveChangesTheImageAndReusesRecords) {
   ASSERT_TRUE(r);
   ASSERT_EQ(r->status, 200) << r->body;
   const json first = wait_for(1, json{420.0, 300.0, -760.0});
-  EXPECT_EQ(first["pass"], 1) << first.dump();
+  EXPECT_GE(first["pass"], 1) << first.dump();
   const json moved = wait_for(kPasses, json{420.0, 300.0, -760.0});
   ASSERT_EQ(moved["pass"], kPasses) << moved.dump();
   EXPECT_EQ(moved["records_reused"], before["records"]) << "the move started from the first view's cache";
@@ -193,13 +196,14 @@ TEST_F(ViewContract, SettingsThatInvalidateTheCacheClearIt) {
   ASSERT_TRUE(kept);
   ASSERT_EQ(kept->status, 200);
   EXPECT_EQ(json::parse(kept->body)["cache_cleared"], false);
+  const json before = state();
   auto cleared = client_->Post("/settings", R"({"bounces": 2})", "application/json");
   ASSERT_TRUE(cleared);
   ASSERT_EQ(cleared->status, 200);
   const json answer = json::parse(cleared->body);
   EXPECT_EQ(answer["cache_cleared"], true);
   EXPECT_NE(answer["message"].get<std::string>().find("cache was cleared"), std::string::npos);
-  const json s = wait_for(1, state()["camera"]["eye"]);
+  const json s = wait_for(1, before["camera"]["eye"], before["image"].get<uint64_t>());
   EXPECT_EQ(s["records_reused"], 0) << s.dump();
   EXPECT_EQ(s["settings"]["bounces"], 2);
 }

@@ -102,10 +102,18 @@
     }
   }
   $('o-records').addEventListener('change', drawDots);
-  $('o-spp').addEventListener('change', () => showImage(v.shownImageId));
+  for (const id of ['o-image', 'o-spp', 'o-indirect']) $(id).addEventListener('change', () => showImage(v.shownImageId));
 
+  // The image, or the layer the page asked for: samples per pixel, or the indirect part alone
+  // (rendered after the last pass; until then the image shows).
   function showImage(id) {
-    const src = ($('o-spp').checked ? '/overlay/spp.png' : '/image.png') + '?i=' + id;
+    let layer = '/image.png';
+    if ($('o-spp').checked) layer = '/overlay/spp.png';
+    if ($('o-indirect').checked) {
+      if (v.state && v.state.indirect) layer = '/overlay/indirect.png';
+      else fetch('/overlay/indirect.png');  // asks for it: the server renders it after the last pass
+    }
+    const src = layer + '?i=' + id;
     const next = new Image();
     next.onload = () => {
       img.src = next.src;
@@ -150,13 +158,17 @@
   });
 
   async function poll() {
-    let after = 0;
+    let after = 0, indirectShown = false;
     for (;;) {
       try {
         const s = await (await fetch('/state?after=' + after)).json();
         if (!v.camera) { v.camera = s.camera; showSettings(s.settings); img.width = dots.width = s.camera.width; img.height = dots.height = s.camera.height; }
         showState(s);
-        if (s.image > after) { after = s.image; showImage(s.image); }
+        if (s.image > after || (s.indirect && !indirectShown && $('o-indirect').checked)) {
+          after = s.image;
+          indirectShown = s.indirect;
+          showImage(s.image);
+        }
       } catch (e) {
         note.textContent = 'the server does not answer';
         await new Promise((ok) => setTimeout(ok, 1000));

@@ -101,6 +101,12 @@ void ViewServer::add_routes() {
     no_store(res);
     res.set_content(image->spp_png, "image/png");
   });
+  s.Get("/overlay/indirect.png", [this](const httplib::Request&, httplib::Response& res) {
+    const std::string png = session_.indirect_png();
+    if (png.empty()) return answer_line(res, 503, "icrender: the indirect part is being rendered after the last pass");
+    no_store(res);
+    res.set_content(png, "image/png");
+  });
   s.Get("/state", [this](const httplib::Request& req, httplib::Response& res) {
     const uint64_t after = after_param(req);
     if (after) session_.wait_image(after, std::chrono::milliseconds(1000));

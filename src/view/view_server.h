@@ -8,6 +8,7 @@
  *   GET  /scene.json     the scene file with the current camera
  *   GET  /records.json   the cache's camera-hit records, [x, y, z, radius] each
  *   GET  /overlay/spp.png  samples per pixel of the latest pass
+ *   GET  /overlay/indirect.png  the indirect part of the last pass (503 until rendered)
  *   POST /camera         {"eye", "look_at", "up", "fov"}, each optional: 200 or 400 with one line
  *   POST /settings       {"gi", "bounces", "accuracy", "noise_threshold"}: 200 or 400
  *   POST /save           with an output folder: writes view-NNNN.png and .exr there (names

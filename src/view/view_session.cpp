@@ -155,6 +155,8 @@ std::shared_ptr<const ViewImage> ViewSession::wait_image(uint64_t after, std::ch
 json ViewSession::state() const {
   std::lock_guard lock(mutex_);
   json s = {{"image", latest_ ? latest_->id : 0},
+            {"view", view_seq_},
+            {"image_view", latest_ ? latest_->view : 0},
             {"pass", latest_ ? latest_->pass : 0},
             {"passes", kPasses},
             {"spp", latest_ ? latest_->spp : 0},
@@ -173,7 +175,8 @@ json ViewSession::state() const {
             {"width", latest_ && latest_->film ? latest_->film->width : 0},
             {"height", latest_ && latest_->film ? latest_->film->height : 0},
             {"settings", settings_to_json(settings_)},
-            {"cache_note", cache_note_}};
+            {"cache_note", cache_note_},
+            {"indirect", latest_ && indirect_for_ == latest_->id}};
   return s;
 }
 
@@ -198,6 +201,8 @@ ViewSession::Pass ViewSession::pass_setup(int pass, const CameraDesc& camera, co
     p.settings.noise_threshold = 0;
     p.settings.min_spacing_px = settings.min_spacing_px / float(d);  // the same world-space clamps
     p.settings.max_spacing_px = settings.max_spacing_px / float(d);
+  } else if (pass > kPasses) {
+    p.settings.gi = GiMode::none;  // direct light alone: pass 3 minus it is the indirect part
   } else if (pass == 2) {
     p.settings.samples_per_pixel() = std::min(4, settings.samples_per_pixel());
     p.settings.noise_threshold = 0;
@@ -215,7 +220,9 @@ void ViewSession::run() {
     RenderSettings settings;
     {
       std::unique_lock lock(mutex_);
-      changed_.wait(lock, [&] { return stopping_ || view != view_seq_ || next_pass <= kPasses; });
+      changed_.wait(lock, [&] {
+        return stopping_ || view != view_seq_ || next_pass <= kPasses || (next_pass == kPasses + 1 && indirect_wanted_);
+      });
       if (stopping_) break;
       if (view != view_seq_) {
         view = view_seq_;
@@ -249,6 +256,14 @@ void ViewSession::run() {
     renderer_->set_sampling(pass.settings);
     RenderStats stats;
     Film film = renderer_->render_frame(stats);
+    if (index > kPasses) {  // the direct-only pass
+      publish_indirect(film, view);
+      ++next_pass;
+      std::lock_guard lock(mutex_);
+      rendering_ = false;
+      pass_in_flight_ = 0;
+      continue;
+    }
     snapshot_records();
     std::unique_lock lock(mutex_);
     rendering_ = false;
@@ -277,8 +292,33 @@ void ViewSession::snapshot_records() {
   record_dots_ = std::move(dots);
 }
 
+std::string ViewSession::indirect_png() {
+  std::lock_guard lock(mutex_);
+  if (latest_ && indirect_for_ == latest_->id) return indirect_png_;
+  if (!indirect_wanted_) {
+    indirect_wanted_ = true;
+    changed_.notify_all();
+  }
+  return {};
+}
+
+void ViewSession::publish_indirect(const Film& direct, uint64_t view) {
+  std::shared_ptr<const ViewImage> image = latest();
+  if (!image || !image->film || image->pass != kPasses || direct.pixels.size() != image->film->pixels.size()) return;
+  Film indirect(direct.width, direct.height);
+  for (size_t i = 0; i < direct.pixels.size(); ++i)
+    for (int c = 0; c < 3; ++c) indirect.pixels[i][c] = std::max(0.0f, image->film->pixels[i][c] - direct.pixels[i][c]);
+  std::string png = encode_png(indirect.width, indirect.height, film_to_srgb8(indirect));
+  std::lock_guard lock(mutex_);
+  if (view != view_seq_ || latest_ != image) return;
+  indirect_png_ = std::move(png);
+  indirect_for_ = image->id;
+  changed_.notify_all();  // the page's long poll sees "indirect" at once
+}
+
 bool ViewSession::publish(const Pass& pass, int index, Film film, const RenderStats& stats, uint64_t view) {
   auto image = std::make_shared<ViewImage>();
+  image->view = view;
   image->pass = index;
   image->spp = pass.settings.samples_per_pixel();
   image->render_s = stats.render_s;

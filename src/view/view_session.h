@@ -6,7 +6,8 @@
  *   pass 2  full resolution, up to 4 samples per pixel;
  *   pass 3  full resolution at the settings' samples and noise threshold (icrender render's
  *           final pass over a primed cache).
- * Then it waits. A camera or settings request cancels the pass in flight between tiles
+ * and, once the page asked for the indirect overlay, a direct-only pass (gi none, the cache
+ * untouched) whose difference from pass 3 is the indirect part alone. Then it waits. A camera or settings request cancels the pass in flight between tiles
  * (Renderer::set_cancel) and starts again at pass 1; the latest request wins. Records are world
  * space, so the cache lives on across camera moves; a change of gi, bounces or accuracy needs a
  * new cache, and the session makes one (saying so in the answer and in the state).
@@ -38,6 +39,7 @@ namespace icr::view {
 // One finished pass: what GET /image.png and /state show.
 struct ViewImage {
   uint64_t id = 0;              // 1, 2, ... in the order passes finished
+  uint64_t view = 0;            // the camera or settings request it answers (state's "view")
   int pass = 0;                 // 1-based, of kPasses
   int spp = 0;                  // the most samples a pixel of the pass took
   double render_s = 0;          // the pass's render time
@@ -75,6 +77,9 @@ class ViewSession {
   // Camera-hit records of the cache after the latest pass as JSON {"accuracy": a, "records":
   // [[x, y, z, radius], ...]}, at most `limit` of them (evenly thinned).
   std::string records_json(size_t limit) const;
+  // The indirect part of the latest image (pass 3 minus a direct-only pass) as an sRGB PNG, or
+  // empty while it is not there yet; asking starts its pass (and those of later views).
+  std::string indirect_png();
 
  private:
   struct Pass {
@@ -86,6 +91,7 @@ class ViewSession {
   // Makes the pass's image the latest unless a newer request came; false then.
   bool publish(const Pass& pass, int index, Film film, const RenderStats& stats, uint64_t view);
   void snapshot_records();
+  void publish_indirect(const Film& direct, uint64_t view);
 
   const Scene& scene_;
   SceneDesc desc_;
@@ -107,7 +113,10 @@ class ViewSession {
   uint64_t records_ = 0, records_at_view_ = 0, views_ = 0;
   std::chrono::steady_clock::time_point view_start_;
   std::vector<float> record_dots_;  // x, y, z, radius per camera-hit record
-  std::vector<double> pass_seconds_;  // render_s of the current view's finished passes
+  std::vector<double> pass_seconds_;
+  bool indirect_wanted_ = false;
+  std::string indirect_png_;
+  uint64_t indirect_for_ = 0;  // the image id indirect_png_ belongs to  // render_s of the current view's finished passes
   float accuracy_ = 0;
   // Set by a request to end the pass in flight. Relaxed everywhere: it only stops work early;
   // what the render thread then reads (the new camera) is guarded by mutex_.
