@@ -27,7 +27,7 @@ using namespace std::chrono_literals;
 namespace icr::test {
 namespace {
 
-constexpr int kPasses = 3;  // the viewer's passes (view/view_session.h)
+constexpr int kPasses = 2;  // the viewer's passes (view/view_session.h)
 
 // The PNG's width and height from its IHDR chunk; {0, 0} when it is not a PNG.
 std::pair<int, int> png_size(const std::string& png) {
@@ -255,6 +255,32 @@ TEST_F(ViewContract, SigtermStopsItWithinASecondLeavingNoFile) {
     EXPECT_EQ(entry.path().filename().string().rfind("view-0001.", 0), 0u) << entry.path();
   }
   EXPECT_EQ(files, 2u) << "the saved image, no temporary file";
+}
+
+}  // namespace
+}  // namespace icr::test
+
+namespace icr::test {
+namespace {
+
+// Refusals before it listens: one error line naming the option or file, non-zero exit.
+TEST(ViewCommandLine, RefusesBadInputWithOneLineNamingIt) {
+  const std::string scene = (source_dir() / "scenes" / "cornell.json").string();
+  const std::pair<std::string, std::string> cases[] = {
+      {"view " + scene + " --out-dir /no/such/folder", "--out-dir /no/such/folder: not a folder"},
+      {"view " + scene + " --port 70000", "--port"},
+      {"view " + scene + " --host 203.0.113.7 --port 0", "--host 203.0.113.7"},
+      {"view /no/such/scene.json", "/no/such/scene.json"},
+      {"view " + scene + " --spp 0", "--spp"},
+      {"view " + scene + " -o image.png", "-o"},
+  };
+  for (const auto& [args, named] : cases) {
+    const CliResult r = run_cli(args);
+    EXPECT_NE(r.exit_code, 0) << args;
+    EXPECT_EQ(r.output.rfind("icrender: error: ", 0), 0u) << args << " -> " << r.output;
+    EXPECT_NE(r.output.find(named), std::string::npos) << args << " -> " << r.output;
+    EXPECT_EQ(r.output.find('\n'), r.output.size() - 1) << "one line: " << r.output;
+  }
 }
 
 }  // namespace

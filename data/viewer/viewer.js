@@ -135,6 +135,7 @@
     $('c-view_s').textContent = s.view_s.toFixed(3);
     $('save').hidden = !s.can_save;
     if (s.cache_note) note.textContent = s.cache_note;
+    if (s.error) note.textContent = 'the render stopped: ' + s.error;
   }
 
   function showSettings(st) {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 
 #include "core/clock.h"
 #include "core/error.h"
@@ -61,7 +62,18 @@ ViewSession::ViewSession(const Scene& scene, const SceneDesc& desc, const Render
 
 ViewSession::~ViewSession() { stop(); }
 
-void ViewSession::start() { thread_ = std::thread([this] { run(); }); }
+void ViewSession::start() {
+  thread_ = std::thread([this] {
+    try {
+      run();
+    } catch (const std::exception& e) {  // e.g. the cache's memory cap: the server goes on answering
+      std::lock_guard lock(mutex_);
+      failure_ = one_line(e.what());
+      rendering_ = false;
+      std::cerr << "icrender: error: the render stopped: " << failure_ << "\n";
+    }
+  });
+}
 
 void ViewSession::stop() {
   {
@@ -176,6 +188,7 @@ json ViewSession::state() const {
             {"height", latest_ && latest_->film ? latest_->film->height : 0},
             {"settings", settings_to_json(settings_)},
             {"cache_note", cache_note_},
+            {"error", failure_},
             {"indirect", latest_ && indirect_for_ == latest_->id}};
   return s;
 }
@@ -202,10 +215,7 @@ ViewSession::Pass ViewSession::pass_setup(int pass, const CameraDesc& camera, co
     p.settings.min_spacing_px = settings.min_spacing_px / float(d);  // the same world-space clamps
     p.settings.max_spacing_px = settings.max_spacing_px / float(d);
   } else if (pass > kPasses) {
-    p.settings.gi = GiMode::none;  // direct light alone: pass 3 minus it is the indirect part
-  } else if (pass == 2) {
-    p.settings.samples_per_pixel() = std::min(4, settings.samples_per_pixel());
-    p.settings.noise_threshold = 0;
+    p.settings.gi = GiMode::none;  // direct light alone: the last pass minus it is the indirect part
   }
   return p;
 }

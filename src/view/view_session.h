@@ -7,7 +7,7 @@
  *   pass 3  full resolution at the settings' samples and noise threshold (icrender render's
  *           final pass over a primed cache).
  * and, once the page asked for the indirect overlay, a direct-only pass (gi none, the cache
- * untouched) whose difference from pass 3 is the indirect part alone. Then it waits. A camera or settings request cancels the pass in flight between tiles
+ * untouched) whose difference from pass 2 is the indirect part alone. Then it waits. A camera or settings request cancels the pass in flight between tiles
  * (Renderer::set_cancel) and starts again at pass 1; the latest request wins. Records are world
  * space, so the cache lives on across camera moves; a change of gi, bounces or accuracy needs a
  * new cache, and the session makes one (saying so in the answer and in the state).
@@ -53,7 +53,7 @@ struct ViewImage {
 
 class ViewSession {
  public:
-  static constexpr int kPasses = 3;
+  static constexpr int kPasses = 2;
   ViewSession(const Scene& scene, const SceneDesc& desc, const RenderOptions& options);
   ~ViewSession();  // stop()
   void start();
@@ -77,7 +77,7 @@ class ViewSession {
   // Camera-hit records of the cache after the latest pass as JSON {"accuracy": a, "records":
   // [[x, y, z, radius], ...]}, at most `limit` of them (evenly thinned).
   std::string records_json(size_t limit) const;
-  // The indirect part of the latest image (pass 3 minus a direct-only pass) as an sRGB PNG, or
+  // The indirect part of the latest image (pass 2 minus a direct-only pass) as an sRGB PNG, or
   // empty while it is not there yet; asking starts its pass (and those of later views).
   std::string indirect_png();
 
@@ -105,6 +105,7 @@ class ViewSession {
   uint64_t view_seq_ = 1;          // bumped by every camera or settings request
   bool rebuild_ = false;           // the next view needs a new cache
   std::string cache_note_;         // why the cache was last cleared
+  std::string failure_;            // why the render thread ended early (empty: it did not)
   bool stopping_ = false;
   std::shared_ptr<const ViewImage> latest_;
   uint64_t images_ = 0;
