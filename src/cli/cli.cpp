@@ -48,9 +48,6 @@ int report_error(const char* what) {
   return 1;
 }
 
-// Runs the render on this process's rank, turning every exception into one error line and exit
-// status 1. Past the ranks' agreement that the setup succeeded (render_command.cpp's settle), a
-// failure on one rank of several ends all of them at once: the others would wait for it forever.
 // `icrender view`: one process, no ranks; every failure before it listens is one error line.
 int run_view_reporting_errors(const ViewOptions& o) {
   try {
@@ -66,6 +63,9 @@ int run_view_reporting_errors(const ViewOptions& o) {
   }
 }
 
+// Runs the render on this process's rank, turning every exception into one error line and exit
+// status 1. Past the ranks' agreement that the setup succeeded (render_command.cpp's settle), a
+// failure on one rank of several ends all of them at once: the others would wait for it forever.
 int run_reporting_errors(const Options& o) {
   std::unique_ptr<Cluster> cluster;
   const auto fail_all = [&](int status) {
