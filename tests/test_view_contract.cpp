@@ -216,6 +216,31 @@ TEST_F(ViewContract, SavesIntoTheOutputFolderUnderItsOwnNames) {
   EXPECT_TRUE(fs::exists(root_ / "out" / "view-0001.exr"));
 }
 
+TEST_F(ViewContract, OverlaysServeRecordsSamplesAndTheIndirectPart) {
+  const json s = wait_for(kPasses, state()["camera"]["eye"]);
+  auto records = client_->Get("/records.json");
+  ASSERT_TRUE(records);
+  const json r = json::parse(records->body, nullptr, false);
+  ASSERT_TRUE(r.is_object());
+  EXPECT_GT(r["count"].get<int>(), 0);
+  EXPECT_LE(r["count"].get<int>(), s["records"].get<int>()) << "camera-hit records are some of the cache's";
+  ASSERT_FALSE(r["records"].empty());
+  EXPECT_EQ(r["records"][0].size(), 4u);
+  auto spp = client_->Get("/overlay/spp.png");
+  ASSERT_TRUE(spp);
+  EXPECT_EQ(png_size(spp->body), std::make_pair(150, 100));
+  // The indirect part is rendered once asked: 503 first, then the image.
+  std::string indirect;
+  for (int i = 0; i < 200 && indirect.empty(); ++i) {
+    auto r2 = client_->Get("/overlay/indirect.png");
+    ASSERT_TRUE(r2);
+    if (r2->status == 200) indirect = r2->body;
+    else std::this_thread::sleep_for(50ms);
+  }
+  EXPECT_EQ(png_size(indirect), std::make_pair(150, 100));
+  EXPECT_NE(indirect, image()) << "the indirect part is not the image";
+}
+
 TEST_F(ViewContract, AThousandMalformedRequestsLeaveItAnsweringAndRendering) {
   const std::string huge(200 * 1024, '{');
   int refused = 0;
