@@ -103,7 +103,7 @@ set_target_properties(icrender_oiio PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIREC
 
 icr_part(scene DEPENDS core LIBS tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json
   SOURCES src/scene/assets.cpp src/scene/camera.cpp src/scene/texture.cpp src/scene/texture_loads.cpp src/scene/mesh.cpp
-          src/scene/scene_desc.cpp src/scene/scene.cpp src/scene/bsdf.cpp)
+          src/scene/json_reader.cpp src/scene/scene_desc.cpp src/scene/scene.cpp src/scene/bsdf.cpp)
 icr_part(accel DEPENDS core scene LIBS embree TBB::tbb SOURCES src/accel/accel.cpp src/accel/ray_log.cpp)
 icr_part(light DEPENDS core scene accel SOURCES src/light/lights.cpp src/light/emitter_groups.cpp src/light/lobe_light.cpp)
 icr_part(cache DEPENDS core LIBS TBB::tbb

@@ -3,6 +3,7 @@
  */
 #include "cli/options.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -53,55 +54,73 @@ std::string short_number(double v) {
   return out.str();
 }
 
-GiMode parse_gi_mode(const std::string& name) {
-  if (name == "none") return GiMode::none;
-  if (name == "ic") return GiMode::ic;
-  if (name == "path") return GiMode::path;
-  fail("--gi: unknown mode '" + name + "' (expected none, ic or path)");
+namespace {
+
+// The settings' options whose --help rank is in [from, to), in that order.
+std::vector<std::pair<const SettingSpec*, const SettingOption*>> setting_options(int from, int to) {
+  std::vector<std::pair<const SettingSpec*, const SettingOption*>> found;
+  for (const SettingSpec& spec : render_setting_table())
+    for (const SettingOption& option : spec.options)
+      if (option.rank >= from && option.rank < to) found.push_back({&spec, &option});
+  std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.second->rank < b.second->rank; });
+  return found;
 }
 
+// The options of the settings ranked in [from, to): a flag; a number checked against its range;
+// or one of a choice's names.
+void add_setting_options(CLI::App& render, Options& o, int from, int to) {
+  CLI::Option* previous = nullptr;
+  for (const auto& [spec, option] : setting_options(from, to)) {
+    SettingInput& input = o.settings[option->flag];
+    CLI::Option* added = nullptr;
+    if (option->is_flag) {
+      added = render.add_flag(option->flag, input.flag, option->help);
+    } else if (spec->kind == SettingKind::integer) {
+      added = render.add_option(option->flag, input.integer, option->help)
+                  ->check(int_in((long long)option->lo, (long long)option->hi));
+    } else if (spec->kind == SettingKind::unsigned_integer) {
+      added = render.add_option(option->flag, input.unsigned_integer, option->help)
+                  ->check(int_in((long long)option->lo, (long long)option->hi));
+    } else if (spec->kind == SettingKind::real) {
+      added = render.add_option(option->flag, input.real, option->help)->check(finite_in(option->lo, option->hi));
+    } else {
+      added = render.add_option(option->flag, input.choice, option->help)
+                  ->check(CLI::IsMember(std::vector<std::string>(spec->choices.begin(), spec->choices.end())));
+    }
+    if (option->excludes_previous && previous) added->excludes(previous);
+    previous = added;
+  }
+}
+
+// The value an option gave, as its setting's set() takes it.
+double input_value(const SettingSpec& spec, const SettingOption& option, const SettingInput& input) {
+  if (option.is_flag) return option.flag_value;
+  if (input.integer) return double(*input.integer);
+  if (input.unsigned_integer) return double(*input.unsigned_integer);
+  if (input.real) return *input.real;
+  for (size_t i = 0; i < spec.choices.size(); ++i)
+    if (input.choice == spec.choices[i]) return double(i);
+  fail(std::string(option.flag) + ": unknown value '" + input.choice + "'");  // CLI11 checked it
+}
+
+}  // namespace
+
 void add_render_options(CLI::App& render, Options& o) {
-  const RenderSettings defaults;  // the help names the defaults where they are set
   render.add_option("scene", o.scene, "scene file (JSON)")->required();
   render.add_option("-o,--output", o.output, "output image (.exr, .png or .hdr)")->required();
   render.add_option("--threads", o.threads, "TBB threads, may exceed the cores (default: every core; 1 with --cache tra)")->check(int_in(1, 4096));
-  render.add_option("--spp", o.spp, "camera samples per pixel, the most a pixel takes with adaptive sampling (default " +
-                                        std::to_string(defaults.spp) + ")")->check(int_in(1, 65536));
+  add_setting_options(render, o, 0, 100);
   render.add_option("--width", o.width, "image width in pixels")->check(int_in(1, 16384));
   render.add_option("--height", o.height, "image height in pixels")->check(int_in(1, 16384));
   render.add_option("--assets", o.assets, "folder searched for meshes (repeatable)");
   render.add_option("--stats", o.stats, "write statistics as JSON");
   render.add_flag("--quiet", o.quiet, "no progress or notes on stderr");
-  render.add_option("--gi", o.gi, "indirect light: none, ic (default) or path")->check(CLI::IsMember({"none", "ic", "path"}));
-  render.add_option("--bounces", o.bounces, "indirect diffuse bounces (default " + std::to_string(defaults.bounces) + ")")->check(int_in(0, 16));
-  render.add_option("--rays-per-record", o.rays_per_record, "hemisphere rays per record (default " + std::to_string(defaults.rays_per_record) + ")")->check(int_in(16, 65536));
-  render.add_option("--noise-threshold", o.noise_threshold,
-                    "adaptive sampling: a pixel stops once its relative standard error on screen (sRGB) is at most T "
-                    "(--spp is then the most it takes; default " + short_number(defaults.noise_threshold) +
-                    "; 0: every pixel takes --spp)")
-      ->check(finite_in(0, 1));
-  render.add_option("--light-samples", o.light_samples, "area-light samples per camera sample")->check(int_in(1, 4096));
-  render.add_option("--accuracy", o.accuracy, "accuracy a: records reach a R (default " + short_number(kDefaultHessianAccuracy) +
-                                                  " with --error-metric hessian, " + short_number(kDefaultAccuracy) + " with ward)")
-      ->check(finite_in(1e-4, 2.0));
-  render.add_option("--error-metric", o.error_metric,
-                    "what sets a record's radius R: hessian (a second-order bound, default) or ward (the harmonic-mean distance, the paper's)")
-      ->check(CLI::IsMember({"ward", "hessian"}));
-  render.add_option("--min-spacing", o.min_spacing, "smallest record radius, pixels")->check(finite_in(1e-3, 1e5));
-  render.add_option("--max-spacing", o.max_spacing, "largest record radius, pixels")->check(finite_in(1e-3, 1e5));
-  auto* overture = render.add_flag("--overture", o.overture, "prime the cache at low resolution first (default)");
-  render.add_flag("--no-overture", o.no_overture, "skip the overture pass")->excludes(overture);
-  render.add_flag("--no-gradients", o.no_gradients, "interpolate records without their gradients");
-  auto* lookups = render.add_option("--lookups", o.lookups,
-                    "camera samples' cache lookups: pixel (a pixel's samples on one surface share its lookup, default), "
-                    "sample (each interpolates from its tile's candidate set) or walk (each walks the octree, the paper's)")
-      ->check(CLI::IsMember({"walk", "sample", "pixel"}));
-  render.add_flag("--walk-lookups", o.walk_lookups, "the same as --lookups walk")->excludes(lookups);
+  add_setting_options(render, o, 100, 300);
   render.add_option("--cache", o.cache, "cache variant: tra, lck, lw or wf (default)")->check(CLI::IsMember({"tra", "lck", "lw", "wf"}));
   auto* deterministic = render.add_flag("--deterministic", o.deterministic,
                                         "the same image, records and cache for any --threads and --cache, run after run");
   render.add_flag("--free", o.free, "threads share records the moment they exist, not reproducible (default)")->excludes(deterministic);
-  render.add_option("--seed", o.seed, "seed of every random stream (default " + std::to_string(defaults.seed) + ")")->check(int_in(0, 4294967295LL));
+  add_setting_options(render, o, 300, 400);
   render.add_option("--frames", o.frames, "frames to render; the cache lives on between them")->check(int_in(1, 100000));
   render.add_flag("--orbit", o.orbit, "animate a 360-degree orbit of the eye around the look-at point");
   render.add_option("--video", o.video, "encode the frames to a video with ffmpeg");
@@ -118,25 +137,28 @@ void apply_overrides(const Options& o, SceneDesc& desc) {
   if (o.width) desc.camera.width = *o.width;
   if (o.height) desc.camera.height = *o.height;
   RenderSettings& r = desc.render;
-  if (!o.gi.empty()) r.gi = parse_gi_mode(o.gi);
-  if (o.spp) r.samples_per_pixel() = *o.spp;  // after --gi: the final mode decides
-  if (o.bounces) r.bounces = *o.bounces;
-  if (o.rays_per_record) r.rays_per_record = *o.rays_per_record;
-  if (o.light_samples) r.light_samples = *o.light_samples;
-  if (o.noise_threshold) r.noise_threshold = *o.noise_threshold;
-  if (o.accuracy) r.accuracy = *o.accuracy;
-  if (!o.error_metric.empty()) r.error_metric = parse_error_metric(o.error_metric, "--error-metric");
-  if (o.min_spacing) r.min_spacing_px = *o.min_spacing;
-  if (o.max_spacing) r.max_spacing_px = *o.max_spacing;
-  if (o.overture) r.overture = true;
-  if (o.no_overture) r.overture = false;
-  if (o.no_gradients) r.gradients = false;
-  if (!o.lookups.empty()) r.lookups = parse_lookup_mode(o.lookups, "--lookups");
-  if (o.walk_lookups) r.lookups = LookupMode::walk;
-  if (o.seed) r.seed = *o.seed;
-  if ((o.min_spacing || o.max_spacing) && !(r.max_spacing_px >= r.min_spacing_px))
-    fail("--min-spacing/--max-spacing: the largest record radius (" + short_number(r.max_spacing_px) +
-         ") is below the smallest (" + short_number(r.min_spacing_px) + ")");
+  auto given = [&](const SettingSpec& spec) {
+    for (const SettingOption& option : spec.options) {
+      const auto it = o.settings.find(option.flag);
+      if (it != o.settings.end() && it->second.given()) return true;
+    }
+    return false;
+  };
+  for (const bool late : {false, true})
+    for (const SettingSpec& spec : render_setting_table())
+      for (const SettingOption& option : spec.options) {
+        const auto it = o.settings.find(option.flag);
+        if (option.late != late || it == o.settings.end() || !it->second.given()) continue;
+        (option.set ? option.set : spec.set)(r, input_value(spec, option, it->second));
+      }
+  for (const SettingSpec& spec : render_setting_table()) {
+    if (!spec.cross_check) continue;
+    const auto with = std::find_if(render_setting_table().begin(), render_setting_table().end(),
+                                   [&](const SettingSpec& s) { return std::string(s.key) == spec.cross_with; });
+    if (!given(spec) && !(with != render_setting_table().end() && given(*with))) continue;
+    const std::string problem = spec.cross_check(r);
+    if (!problem.empty()) fail(problem);
+  }
   // The options are range-checked by CLI11; this catches combinations with the scene file.
   with_context(o.scene + " with the command-line options:", [&] {
     validate_camera(desc.camera, "camera");

@@ -4,6 +4,7 @@
  * time with a message that says what is wrong ("'abc' is not an integer").
  */
 #pragma once
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,17 +16,27 @@
 
 namespace icr::cli {
 
+// What the command line gave for one option of a render setting (scene/render_settings.h):
+// the member that its kind binds.
+struct SettingInput {
+  std::optional<long long> integer;
+  std::optional<unsigned long long> unsigned_integer;
+  std::optional<float> real;
+  std::string choice;
+  bool flag = false;
+  bool given() const { return integer || unsigned_integer || real || !choice.empty() || flag; }
+};
+
 struct Options {
-  std::string scene, output, stats, gi, error_metric, lookups, cache = "wf";
+  std::string scene, output, stats, cache = "wf";
   std::vector<std::string> assets;
   std::optional<int> threads;  // unset: every core (render_command.cpp, thread_count)
-  std::optional<int> spp, width, height, bounces, rays_per_record, light_samples;
-  std::optional<float> accuracy, min_spacing, max_spacing, noise_threshold;
-  bool overture = false, no_overture = false, no_gradients = false, walk_lookups = false, quiet = false;
+  std::optional<int> width, height;
+  bool quiet = false;
   bool deterministic = false, free = false;  // neither: the default (render_command.cpp)
   int tile = kDefaultTile;
   int cache_mb = kDefaultCacheMiB;
-  std::optional<uint32_t> seed;
+  std::map<std::string, SettingInput> settings;  // by option flag ("--spp")
   int frames = 1;
   bool orbit = false;
   std::string video, cache_in, cache_out, record_rays;
@@ -33,9 +44,6 @@ struct Options {
 
 // The "render" subcommand's options, bound to `o`.
 void add_render_options(CLI::App& render, Options& o);
-
-// "none", "ic" or "path"; throws InputError naming --gi otherwise.
-GiMode parse_gi_mode(const std::string& name);
 
 // Applies the command line to the scene file's settings and validates the result.
 void apply_overrides(const Options& o, SceneDesc& desc);

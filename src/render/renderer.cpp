@@ -114,10 +114,7 @@ Film Renderer::render_frame_in_arena(RenderStats& stats) {
   stats.degenerate_skipped = scene_.report.degenerate_skipped;
   stats.width = camera_->width();
   stats.height = camera_->height();
-  stats.spp = settings.samples_per_pixel();
-  stats.noise_threshold = settings.noise_threshold;
-  stats.error_metric = error_metric_name(settings.error_metric);
-  stats.accuracy = settings.accuracy_in_use();
+  stats.settings = settings;
   stats.frames = 1;
   return film;
 }

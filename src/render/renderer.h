@@ -58,7 +58,7 @@ class Renderer {
   double accel_build_seconds() const { return accel_seconds_; }
   Cluster& cluster() { return *cluster_; }
   // The camera samples each pixel of the last frame took (row-major): spp everywhere unless
-  // adaptive sampling (noise_threshold) stopped some early.
+  // adaptive sampling stopped some early.
   const SampleCounts& samples_taken() const { return samples_taken_; }
 
  private:

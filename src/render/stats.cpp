@@ -27,6 +27,22 @@ void add_frame(RenderStats& run, const RenderStats& frame) {
   run = merged;
 }
 
+namespace {
+
+// The settings that have a stats key, at that key: a choice by its name, a whole number as one.
+void write_settings(nlohmann::json& j, const RenderSettings& settings) {
+  for (const SettingSpec& spec : render_setting_table()) {
+    if (!spec.stats_key) continue;
+    const double v = spec.stats_value(settings);
+    nlohmann::json& at = j[nlohmann::json::json_pointer(spec.stats_key)];
+    if (spec.kind == SettingKind::choice) at = spec.choices[size_t(v)];
+    else if (spec.kind == SettingKind::integer || spec.kind == SettingKind::unsigned_integer) at = (long long)v;
+    else at = v;
+  }
+}
+
+}  // namespace
+
 nlohmann::json frame_to_json(int frame, const RenderStats& s) {
   const ThreadStats& t = s.totals;
   const double pixels = double(s.width) * double(s.height);
@@ -44,8 +60,7 @@ nlohmann::json stats_to_json(const RenderStats& s) {
   j["threads"] = s.threads;
   j["deterministic"] = s.deterministic;
   const double pixels = double(s.width) * double(s.height) * double(std::max(1, s.frames));
-  j["image"] = {{"width", s.width}, {"height", s.height}, {"spp", s.spp}, {"noise_threshold", s.noise_threshold},
-                {"camera_samples", s.totals.camera_samples},
+  j["image"] = {{"width", s.width}, {"height", s.height},
                 {"mean_spp", pixels > 0 ? double(s.totals.camera_samples) / pixels : 0.0}};
   j["render_s"] = s.render_s;
   j["phases"] = {{"load_s", s.load_s}, {"load_meshes_s", s.load.meshes_s}, {"load_textures_s", s.load.textures_wait_s},
@@ -60,20 +75,13 @@ nlohmann::json stats_to_json(const RenderStats& s) {
   j["lookups"] = s.totals.lookups;
   j["records"] = s.has_cache ? s.cache.records : 0;
   j["records_lost"] = s.has_cache ? s.cache.records_lost : 0;
-  j["error_metric"] = s.error_metric;
-  j["accuracy"] = std::round(double(s.accuracy) * 1e6) / 1e6;  // the float 0.4, not 0.4000000059604645
   j["cache_bytes"] = s.has_cache ? s.cache.cache_bytes : 0;
-  j["cache"] = {{"records_created", s.totals.records_created},
-                {"lookups", s.totals.lookups},
-                {"interpolated", s.totals.interpolated},
-                {"candidate_gathers", s.totals.candidate_gathers},
-                {"candidate_lookups", s.totals.candidate_lookups},
-                {"pixel_reuses", s.totals.pixel_reuses},
-                {"hemisphere_rays", r[int(RayKind::hemisphere)]},
-                {"record_s", s.totals.record_seconds},
-                {"interpolate_s", s.totals.interpolate_seconds},
+  j["cache"] = {{"hemisphere_rays", r[int(RayKind::hemisphere)]},
                 // The lookups' share of the render's CPU seconds (interpolate_s is itself CPU time).
                 {"lookup_share_of_render_cpu", s.render_cpu_s > 0 ? s.totals.interpolate_seconds / s.render_cpu_s : 0.0}};
+  // The settings and counters declared with a stats key (render_settings.h, gi/context.h).
+  write_settings(j, s.settings);
+  s.totals.for_each_counter([&](const char* key, auto value) { j[nlohmann::json::json_pointer(key)] = value; });
   if (s.has_cache) {
     if (s.variant == "lck") j["lock_wait_s"] = s.cache.lock_wait_s;
     if (s.variant == "lw") {

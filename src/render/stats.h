@@ -11,6 +11,7 @@
 
 #include "cache/cache.h"
 #include "gi/context.h"
+#include "scene/render_settings.h"
 #include "render/cluster.h"
 #include "scene/scene.h"
 
@@ -29,11 +30,9 @@ struct RenderStats {
   int threads = 1;
   bool deterministic = false;  // rendered by deterministic passes (or without a cache)
   size_t triangles = 0, materials = 0, lights = 0, emitter_triangles = 0, degenerate_skipped = 0;
-  int width = 0, height = 0, spp = 0;
+  int width = 0, height = 0;
   int frames = 0;              // frames these statistics cover: 1 for a frame's, summed by add_frame
-  float noise_threshold = 0;   // adaptive sampling's threshold (0: off)
-  std::string error_metric = "ward";  // what set the records' radii (RenderSettings::error_metric)
-  float accuracy = 0;                 // and the accuracy a in use
+  RenderSettings settings;     // the frame's settings: those with a stats key are reported
   std::vector<std::string> warnings;  // the run's warnings as printed, without "icrender: warning: "
   std::vector<ExchangeStats> ranks;   // per rank, when several ranks shared the render (at rank 0)
 };

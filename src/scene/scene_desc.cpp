@@ -1,184 +1,24 @@
 /*
- * scene_desc.cpp: see scene_desc.h. A small strict reader over nlohmann::json names every
- * missing, mistyped or unknown field with its path and, where the file holds it, its line and
- * column: "cornell.json: line 3, column 5: camera: unknown field "lookat" (did you mean
- * "look_at"?)". All messages leave through parse_scene_desc, which adds the file and the place.
+ * scene_desc.cpp: see scene_desc.h. The scene schema over the strict reader (json_reader.h):
+ * every missing, mistyped or unknown field is named with its path and, where the file holds it,
+ * its line and column: "cornell.json: line 3, column 5: camera: unknown field "lookat" (did you
+ * mean "look_at"?)". All messages leave through parse_scene_desc, which adds the file and the place.
  */
 #include "scene/scene_desc.h"
 
 #include <algorithm>
-#include <cctype>
 #include <fstream>
-#include <set>
-#include <stdexcept>
 #include <sstream>
-
-#include <nlohmann/json.hpp>
 
 #include "core/error.h"
 #include "core/format.h"
 #include "scene/assets.h"
+#include "scene/json_reader.h"
 
 namespace icr {
 namespace {
-// Ordered: objects keep the file's order of fields, so the first unknown field is the first written.
-using json = nlohmann::ordered_json;
 
 constexpr int kMaxImageSide = 16384;
-
-// A problem with the field at path `at` (which the message need not start with: "camera:
-// unknown field "lookat"" is at camera.lookat); parse_scene_desc gives its line and column.
-// `occurrence` 1 is the second place the path is written (for duplicate fields).
-struct FieldError : InputError {
-  FieldError(const std::string& message, std::string at_, int occurrence_ = 0)
-      : InputError(one_line(message)), at(std::move(at_)), occurrence(occurrence_) {}
-  std::string at;
-  int occurrence;
-};
-[[noreturn]] void fail_at(const std::string& at, const std::string& message) { throw FieldError(message, at); }
-
-// Edit distance with adjacent transpositions (optimal string alignment), case-insensitive.
-size_t edit_distance(const std::string& a, const std::string& b) {
-  auto lower = [](char c) { return char(std::tolower(static_cast<unsigned char>(c))); };
-  std::vector<std::vector<size_t>> d(a.size() + 1, std::vector<size_t>(b.size() + 1));
-  for (size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
-  for (size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
-  for (size_t i = 1; i <= a.size(); ++i)
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const bool same = lower(a[i - 1]) == lower(b[j - 1]);
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (same ? 0 : 1)});
-      if (i > 1 && j > 1 && lower(a[i - 1]) == lower(b[j - 2]) && lower(a[i - 2]) == lower(b[j - 1]))
-        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
-    }
-  return d[a.size()][b.size()];
-}
-
-// The field of `fields` that `key` most probably misspells, or empty: the nearest by edit
-// distance within about a third of the longer name ("lookat", "radiace", "mesh"), or one whose
-// name contains the other ("fov_deg" for fov, "radiance_rgb" for radiance).
-std::string closest_field(const std::string& key, const std::vector<std::string>& fields) {
-  if (key.size() > 64) return "";  // not a misspelling; and the distance table stays small
-  auto lower = [](std::string t) {
-    for (auto& c : t) c = char(std::tolower(static_cast<unsigned char>(c)));
-    return t;
-  };
-  std::string best;
-  size_t best_distance = std::string::npos;
-  for (const auto& field : fields) {
-    const size_t d = edit_distance(key, field);
-    const size_t limit = std::max<size_t>(1, std::max(key.size(), field.size()) / 3);
-    const std::string& shorter = key.size() < field.size() ? key : field;
-    const std::string& longer = key.size() < field.size() ? field : key;
-    const bool contained = shorter.size() >= 3 && lower(longer).find(lower(shorter)) != std::string::npos;
-    if ((d <= limit || contained) && d < best_distance) best = field, best_distance = d;
-  }
-  return best;
-}
-
-// A field name in quotes, as JSON writes it; cut short when absurdly long.
-std::string quoted(const std::string& key) {
-  constexpr size_t kLongest = 64;
-  const std::string shown = key.size() > kLongest ? key.substr(0, kLongest) + "..." : key;
-  return json(shown).dump(-1, ' ', false, json::error_handler_t::replace);
-}
-
-// Reads the fields of one JSON object. `where` is the field path of the object ("camera",
-// "meshes[0]"); empty for the top level. `fields` are the fields valid there: any other is
-// refused at once, before a missing required field, naming the field it probably misspells.
-class ObjectReader {
- public:
-  ObjectReader(const json& object, std::string where, std::vector<std::string> fields)
-      : object_(object), where_(std::move(where)), fields_(std::move(fields)) {
-    if (!object_.is_object()) fail(place() + ": expected an object");
-    check_unknown_fields();
-  }
-  bool has(const char* key) const {
-    if (std::find(fields_.begin(), fields_.end(), key) == fields_.end())
-      throw std::logic_error(std::string("ObjectReader: field ") + key + " not declared for " + place());
-    return object_.contains(key);
-  }
-  const json& get(const char* key) const {
-    if (!has(key)) fail(path(key) + ": required field is missing");
-    return object_.at(key);
-  }
-  std::string path(const std::string& key) const { return where_.empty() ? key : where_ + "." + key; }
-  std::string place() const { return where_.empty() ? std::string("top level") : where_; }
-
-  float number(const char* key, std::optional<float> fallback = std::nullopt) const {
-    if (fallback && !has(key)) return *fallback;
-    return as_number(get(key), path(key));
-  }
-  int integer(const char* key, int fallback) const {
-    if (!has(key)) return fallback;
-    const json& v = object_.at(key);
-    if (!v.is_number_integer()) fail(path(key) + ": expected an integer");
-    // Unsigned first: a huge unsigned value read as long long would wrap around.
-    const bool in_range = v.is_number_unsigned() ? v.get<unsigned long long>() <= 1000000000ULL
-                                                 : v.get<long long>() >= -1000000000LL &&
-                                                       v.get<long long>() <= 1000000000LL;
-    if (!in_range) fail(path(key) + ": integer out of range");
-    return int(v.get<long long>());
-  }
-  bool boolean(const char* key, bool fallback) const {
-    if (!has(key)) return fallback;
-    const json& v = object_.at(key);
-    if (!v.is_boolean()) fail(path(key) + ": expected true or false");
-    return v.get<bool>();
-  }
-  std::string string(const char* key) const {
-    const json& v = get(key);
-    if (!v.is_string()) fail(path(key) + ": expected a string");
-    return v.get<std::string>();
-  }
-  Vec3 vec3(const char* key, std::optional<Vec3> fallback = std::nullopt) const {
-    if (fallback && !has(key)) return *fallback;
-    return as_vec3(get(key), path(key));
-  }
-
-  static float as_number(const json& v, const std::string& where) {
-    if (!v.is_number()) fail(where + ": expected a number");
-    const double d = v.get<double>();
-    if (!std::isfinite(d)) fail(where + ": number is not finite");
-    if (std::fabs(d) > 1e30) fail(where + ": number out of range (magnitude above 1e30)");
-    return float(d);
-  }
-  static Vec3 as_vec3(const json& v, const std::string& where) {
-    if (!v.is_array() || v.size() != 3) fail(where + ": expected an array of 3 numbers");
-    return {as_number(v[0], where + "[0]"), as_number(v[1], where + "[1]"), as_number(v[2], where + "[2]")};
-  }
-
- private:
-  // "camera: unknown field "lookat" (did you mean "look_at"?)", at the first unknown field (or
-  // with the valid fields listed when none is close); a few further ones are named after it
-  // ("; also unknown: ...").
-  void check_unknown_fields() const {
-    constexpr size_t kNamed = 5;
-    std::vector<std::string> unknown;
-    std::string first;
-    size_t count = 0;
-    for (const auto& [key, value] : object_.items()) {
-      if (std::find(fields_.begin(), fields_.end(), key) != fields_.end()) continue;
-      if (count++ == 0) first = key;
-      if (unknown.size() == kNamed) continue;
-      const std::string near = closest_field(key, fields_);
-      unknown.push_back(quoted(key) + (near.empty() ? "" : " (did you mean " + quoted(near) + "?)"));
-    }
-    if (unknown.empty()) return;
-    std::string message = place() + ": unknown field " + unknown[0];
-    if (unknown[0].find("did you mean") == std::string::npos) {
-      std::string valid;
-      for (const auto& f : fields_) valid += (valid.empty() ? "" : ", ") + f;
-      message += " (valid fields here: " + valid + ")";
-    }
-    for (size_t i = 1; i < unknown.size(); ++i) message += (i == 1 ? "; also unknown: " : ", ") + unknown[i];
-    if (count > unknown.size()) message += " and " + std::to_string(count - unknown.size()) + " more";
-    fail_at(path(first), message);
-  }
-
-  const json& object_;
-  std::string where_;
-  std::vector<std::string> fields_;
-};
 
 void require_nonnegative(Vec3 v, const std::string& where) {
   if (v.x < 0 || v.y < 0 || v.z < 0) fail(where + ": must not be negative");
@@ -269,47 +109,36 @@ SunDesc read_sun(const ObjectReader& r) {
   return s;
 }
 
-GiMode parse_gi(const std::string& name, const std::string& where) {
-  if (name == "none") return GiMode::none;
-  if (name == "ic") return GiMode::ic;
-  if (name == "path") return GiMode::path;
-  fail(where + ": unknown gi mode '" + name + "' (expected none, ic or path)");
+// The index of `name` among a choice setting's names; an unknown name is refused naming `where`.
+int choice_index(const SettingSpec& spec, const std::string& name, const std::string& where) {
+  for (size_t i = 0; i < spec.choices.size(); ++i)
+    if (name == spec.choices[i]) return int(i);
+  std::string expected;
+  for (size_t i = 0; i < spec.choices.size(); ++i)
+    expected += (i == 0 ? "" : i + 1 == spec.choices.size() ? " or " : ", ") + std::string(spec.choices[i]);
+  fail(where + ": unknown " + spec.noun + " '" + name + "' (expected " + expected + ")");
 }
 
-}  // namespace
-
-ErrorMetric parse_error_metric(const std::string& name, const std::string& where) {
-  if (name == "ward") return ErrorMetric::ward;
-  if (name == "hessian") return ErrorMetric::hessian;
-  fail(where + ": unknown error metric '" + name + "' (expected ward or hessian)");
+// The "render" block's fields: the settings of render_setting_table() that scene files hold.
+std::vector<std::string> render_fields() {
+  std::vector<std::string> fields;
+  for (const SettingSpec& spec : render_setting_table())
+    if (spec.in_scene) fields.push_back(spec.key);
+  return fields;
 }
-
-const char* error_metric_name(ErrorMetric metric) { return metric == ErrorMetric::hessian ? "hessian" : "ward"; }
-
-LookupMode parse_lookup_mode(const std::string& name, const std::string& where) {
-  if (name == "walk") return LookupMode::walk;
-  if (name == "sample") return LookupMode::sample;
-  if (name == "pixel") return LookupMode::pixel;
-  fail(where + ": unknown lookup mode '" + name + "' (expected walk, sample or pixel)");
-}
-
-namespace {
 
 RenderSettings read_render(const ObjectReader& r) {
   RenderSettings s;
-  s.spp = r.integer("spp", s.spp);
-  s.light_samples = r.integer("light_samples", s.light_samples);
-  if (r.has("gi")) s.gi = parse_gi(r.string("gi"), r.path("gi"));
-  s.bounces = r.integer("bounces", s.bounces);
-  s.rays_per_record = r.integer("rays_per_record", s.rays_per_record);
-  if (r.has("accuracy")) s.accuracy = r.number("accuracy", 0);
-  if (r.has("error_metric")) s.error_metric = parse_error_metric(r.string("error_metric"), r.path("error_metric"));
-  s.min_spacing_px = r.number("min_spacing", s.min_spacing_px);
-  s.max_spacing_px = r.number("max_spacing", s.max_spacing_px);
-  s.overture = r.boolean("overture", s.overture);
-  s.gradients = r.boolean("gradients", s.gradients);
-  s.path_spp = r.integer("path_spp", s.path_spp);
-  s.noise_threshold = r.number("noise_threshold", s.noise_threshold);
+  for (const SettingSpec& spec : render_setting_table()) {
+    if (!spec.in_scene || !r.has(spec.key)) continue;
+    switch (spec.kind) {
+      case SettingKind::integer:
+      case SettingKind::unsigned_integer: spec.set(s, r.integer(spec.key, 0)); break;
+      case SettingKind::real: spec.set(s, r.number(spec.key)); break;
+      case SettingKind::boolean: spec.set(s, r.boolean(spec.key, false)); break;
+      case SettingKind::choice: spec.set(s, choice_index(spec, r.string(spec.key), r.path(spec.key))); break;
+    }
+  }
   return s;
 }
 
@@ -348,221 +177,14 @@ void validate_camera(const CameraDesc& c, const std::string& where) {
 }
 
 void validate_render_settings(const RenderSettings& s, const std::string& where) {
-  if (s.spp < 1 || s.spp > 65536) fail(where + ".spp: must be in [1, 65536]");
-  if (s.light_samples < 1 || s.light_samples > 4096) fail(where + ".light_samples: must be in [1, 4096]");
-  if (s.bounces < 0 || s.bounces > 16) fail(where + ".bounces: must be in [0, 16]");
-  if (s.rays_per_record < 16 || s.rays_per_record > 65536) fail(where + ".rays_per_record: must be in [16, 65536]");
-  if (s.accuracy && !(*s.accuracy > 0 && *s.accuracy <= 2)) fail(where + ".accuracy: must be in (0, 2]");
-  if (!(s.min_spacing_px > 0)) fail(where + ".min_spacing: must be positive");
-  if (!(s.max_spacing_px >= s.min_spacing_px) || s.max_spacing_px > 1e5f)
-    fail(where + ".max_spacing: must be at least min_spacing and below 1e5");
-  if (s.path_spp < 1 || s.path_spp > 1 << 20) fail(where + ".path_spp: must be in [1, 1048576]");
-  if (!(s.noise_threshold >= 0 && s.noise_threshold <= 1))
-    fail(where + ".noise_threshold: must be in [0, 1] (0: every pixel takes spp samples)");
+  for (const SettingSpec& spec : render_setting_table())
+    if (spec.valid && !spec.valid(s)) fail(where + "." + spec.key + ": " + spec.rule);
 }
 
 namespace {
 
-// 1-based line and column of byte `offset` in `text`.
-std::string line_column(const std::string& text, size_t offset) {
-  offset = std::min(offset, text.size());
-  size_t line = 1, line_start = 0;
-  for (size_t i = 0; i < offset; ++i)
-    if (text[i] == '\n') ++line, line_start = i + 1;
-  return "line " + std::to_string(line) + ", column " + std::to_string(offset - line_start + 1);
-}
-
-bool json_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
-
-// The offset just past the string that starts with the quote at `i` (or the end of the text).
-size_t string_end(const std::string& text, size_t i) {
-  for (size_t j = i + 1; j < text.size(); ++j) {
-    if (text[j] == '\\') ++j;
-    else if (text[j] == '"') return j + 1;
-  }
-  return text.size();
-}
-
-std::string decoded_key(const std::string& token) {
-  if (token.find('\\') == std::string::npos) return token.substr(1, token.size() >= 2 ? token.size() - 2 : 0);
-  try {
-    return json::parse(token).get<std::string>();
-  } catch (const json::exception&) {
-    return token;
-  }
-}
-
-// The byte offset where the field at `target` ("camera.fov", "camera.eye[1]") is written for the
-// `occurrence`-th time (0: the first): its key, or for an array element its value. Text past a
-// syntax error is walked through without harm. Iterative, so deep nesting costs no stack.
-std::optional<size_t> position_of(const std::string& text, const std::string& target, int occurrence) {
-  if (target.empty()) return std::nullopt;
-  struct Frame {
-    bool array;
-    size_t index;
-    size_t path_length;  // of `path` outside this container
-  };
-  std::vector<Frame> frames;
-  std::string path;         // of the innermost container
-  std::string member;       // ".key" (or "key" at the top) of the member whose key was read last
-  size_t member_at = 0;
-  bool expect_key = false;
-  int seen = 0;
-  for (size_t i = 0; i < text.size();) {
-    const char c = text[i];
-    if (json_space(c) || c == ':') {
-      ++i;
-    } else if (c == ',') {
-      if (!frames.empty()) {
-        if (frames.back().array) ++frames.back().index;
-        else expect_key = true;
-      }
-      ++i;
-    } else if (c == '}' || c == ']') {
-      if (!frames.empty()) {
-        path.resize(frames.back().path_length);
-        frames.pop_back();
-      }
-      expect_key = false;
-      ++i;
-    } else if (c == '"' && expect_key) {
-      const size_t end = string_end(text, i);
-      member = (path.empty() ? "" : ".") + decoded_key(text.substr(i, end - i));
-      member_at = i;
-      expect_key = false;
-      i = end;
-    } else {  // a value starts here
-      std::string segment;
-      size_t at = i;
-      if (!frames.empty()) {
-        if (frames.back().array) segment = "[" + std::to_string(frames.back().index) + "]";
-        else segment = member, at = member_at;
-        if (path.size() + segment.size() == target.size() && target.compare(0, path.size(), path) == 0 &&
-            target.compare(path.size(), segment.size(), segment) == 0 && seen++ == occurrence)
-          return at;
-      }
-      if (c == '{' || c == '[') {
-        frames.push_back({c == '[', 0, path.size()});
-        path += segment;
-        expect_key = c == '{';
-        ++i;
-      } else if (c == '"') {
-        i = string_end(text, i);
-      } else {
-        while (i < text.size() && !json_space(text[i]) && text[i] != ',' && text[i] != '}' && text[i] != ']' &&
-               text[i] != ':')
-          ++i;
-      }
-    }
-  }
-  return std::nullopt;
-}
-
-// "line L, column C: message" where the text holds the field at `at`, else the message.
-std::string placed(const std::string& text, const std::string& at, int occurrence, const std::string& message) {
-  const auto offset = position_of(text, at, occurrence);
-  return offset ? line_column(text, *offset) + ": " + message : message;
-}
-
-// A first pass over the text that only checks it: syntax errors, numbers that overflow a double
-// (JSON has no NaN or infinity, but 1e999 parses) and duplicate keys (which nlohmann::json would
-// silently collapse), each with its line and the field path it occurs in.
-class CheckingSax : public nlohmann::json_sax<json> {
- public:
-  explicit CheckingSax(const std::string& text) : text_(text) {}
-  std::string problem;  // empty while the text is fine
-  std::string duplicate;  // the path of a duplicate field (the problem), else empty
-
-  bool null() override { return value(); }
-  bool boolean(bool) override { return value(); }
-  bool number_integer(number_integer_t) override { return value(); }
-  bool number_unsigned(number_unsigned_t) override { return value(); }
-  bool number_float(number_float_t v, const string_t& token) override {
-    if (!std::isfinite(v)) {
-      problem = where() + ": number " + token + " is out of range";
-      return false;
-    }
-    return value();
-  }
-  bool string(string_t&) override { return value(); }
-  bool binary(binary_t&) override { return value(); }
-  bool start_object(std::size_t) override {
-    frames_.push_back({false, 0, {}, {}});
-    return true;
-  }
-  bool key(string_t& k) override {
-    Frame& f = frames_.back();
-    f.key = k;
-    if (!f.keys.insert(k).second) {
-      duplicate = where();
-      problem = duplicate + ": duplicate field";
-      return false;
-    }
-    return true;
-  }
-  bool end_object() override {
-    frames_.pop_back();
-    return value();
-  }
-  bool start_array(std::size_t) override {
-    frames_.push_back({true, 0, {}, {}});
-    return true;
-  }
-  bool end_array() override {
-    frames_.pop_back();
-    return value();
-  }
-  bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& ex) override {
-    std::string what = ex.what();
-    if (ex.id == 406) {  // number overflow: no position in nlohmann's message
-      const auto q = what.find('\'');
-      const std::string token = q == std::string::npos ? "" : what.substr(q);
-      problem = line_column(text_, position == 0 ? 0 : position - 1) + ": " + where() + ": number " + token +
-                " is out of range";
-      return false;
-    }
-    // "[json.exception.parse_error.101] parse error at line 3, column 5: syntax error ..."
-    const auto at = what.find(" at line ");
-    what = at != std::string::npos ? what.substr(at + 4) : line_column(text_, position) + ": " + what;
-    const std::string near = where();
-    problem = "malformed JSON at " + what + (near.empty() ? "" : " (in " + near + ")");
-    return false;
-  }
-
- private:
-  struct Frame {
-    bool array;
-    size_t index;
-    std::string key;
-    std::set<std::string> keys;
-  };
-  bool value() {
-    if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
-    return true;
-  }
-  std::string where() const {
-    std::string path;
-    for (const Frame& f : frames_) {
-      if (f.array) path += "[" + std::to_string(f.index) + "]";
-      else if (!f.key.empty() || !f.keys.empty()) path += (path.empty() ? "" : ".") + f.key;
-    }
-    return path.empty() ? std::string("top level") : path;
-  }
-  const std::string& text_;
-  std::vector<Frame> frames_;
-};
-
 SceneDesc parse_checked(const std::string& text, const std::filesystem::path& name, const AssetPaths& assets) {
-  CheckingSax checker(text);
-  if (!json::sax_parse(text, &checker) && checker.problem.empty()) fail("malformed JSON");
-  if (!checker.duplicate.empty()) throw FieldError(checker.problem, checker.duplicate, 1);  // at its second place
-  if (!checker.problem.empty()) fail(checker.problem);
-  json root;
-  try {
-    root = json::parse(text);
-  } catch (const json::exception& e) {  // the check above should have caught it
-    fail(std::string("malformed JSON: ") + e.what());
-  }
+  const json root = parse_strict_json(text);
   SceneDesc scene;
   scene.file = name;
   const auto scene_dir = name.parent_path().empty() ? std::filesystem::path(".") : name.parent_path();
@@ -599,10 +221,7 @@ SceneDesc parse_checked(const std::string& text, const std::filesystem::path& na
     scene.sky = sky.vec3("radiance");
     require_nonnegative(scene.sky, sky.path("radiance"));
   }
-  if (r.has("render")) scene.render = read_render(ObjectReader(r.get("render"), r.path("render"),
-                                                             {"spp", "light_samples", "gi", "bounces", "rays_per_record",
-                                                              "accuracy", "error_metric", "min_spacing", "max_spacing", "overture",
-                                                              "gradients", "path_spp", "noise_threshold"}));
+  if (r.has("render")) scene.render = read_render(ObjectReader(r.get("render"), r.path("render"), render_fields()));
   validate_render_settings(scene.render, r.path("render"));
   return scene;
 }
