@@ -1,6 +1,6 @@
 /*
- * deterministic_pass.h: one pass of a deterministic render (--deterministic) as a TBB task
- * graph. Like run_pass (task_graph.h), one task per tile, but the tiles share nothing they
+ * deterministic_pass.h: one pass of a deterministic render (--deterministic). Like run_pass
+ * (task_graph.h), one task per tile, in the same tile loop, but the tiles share nothing they
  * compute during the pass: each reads the shared cache, which no one writes meanwhile, and its
  * own TileRecords (tile_records.h). What a tile computes then depends on the tile and the
  * cache's state at the pass's start alone, never on which thread ran it or when.
@@ -30,8 +30,5 @@ using NextTile = std::function<bool(size_t& index)>;
 // The same pass over the tiles that `next_tile` hands out, claimed one at a time as threads
 // free up (a rank of a distributed render takes tiles from a counter shared by all ranks).
 RecordsByTile run_claimed_pass(const PassContext& pass, const std::vector<Tile>& tiles, const NextTile& next_tile);
-
-// 0, 1, ..., count - 1: every tile.
-std::vector<size_t> all_tiles(size_t count);
 
 }  // namespace icr

@@ -35,6 +35,16 @@ struct PassContext {
   TileRecords* tile_records = nullptr;     // deterministic pass: this tile's records; null: free mode
   SampleCounts* samples_taken = nullptr;  // camera samples of each pixel (row-major); null: not kept
   const std::atomic<bool>* cancel = nullptr;  // set: the remaining tiles are skipped; null: never
+
+  // The overture pass before this (final) pass: cache work at every stride-th pixel, no film,
+  // no progress display.
+  PassContext overture(int overture_stride) const {
+    PassContext pass = *this;
+    pass.film = nullptr;
+    pass.stride = overture_stride;
+    pass.progress = nullptr;
+    return pass;
+  }
 };
 
 struct Tile {

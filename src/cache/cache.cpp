@@ -25,6 +25,12 @@ const char* variant_name(CacheVariant v) {
   return "?";
 }
 
+int max_threads(CacheVariant v) { return v == CacheVariant::tra ? 1 : 0; }
+
+void check_threads(CacheVariant v, int threads, const std::string& context, const std::string& fix) {
+  if (max_threads(v) && threads > max_threads(v)) fail(context + "the traditional cache is single-threaded; " + fix);
+}
+
 std::unique_ptr<IrradianceCache> make_cache(CacheVariant variant, const CacheConfig& config) {
   switch (variant) {
     case CacheVariant::tra: return make_tra_cache(config);

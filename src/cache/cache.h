@@ -24,6 +24,11 @@ namespace icr {
 enum class CacheVariant { tra, lck, lw, wf };
 CacheVariant parse_cache_variant(const std::string& name);  // throws InputError naming the name
 const char* variant_name(CacheVariant v);
+// The most threads a variant runs on: 1 for the traditional cache, 0 (any) for the others.
+int max_threads(CacheVariant v);
+// Refuses more threads than max_threads(v): "<context>the traditional cache is single-threaded;
+// <fix>" (context names the option or is empty, fix says what to do instead).
+void check_threads(CacheVariant v, int threads, const std::string& context, const std::string& fix);
 
 struct CacheConfig {
   Vec3 lo, hi;                  // the region records may occupy

@@ -7,7 +7,22 @@
 #include <vector>
 
 namespace icr {
+
 namespace {
+
+// A record's fields, from a Record into its slot or back: StoredRecord names them as Record does.
+template <class To, class From>
+void copy_record_fields(To& to, const From& from) {
+  to.position = from.position;
+  to.normal = from.normal;
+  to.radius = from.radius;
+  to.level = from.level;
+  to.irradiance = from.irradiance;
+  for (int c = 0; c < 3; ++c) {
+    to.rot_grad[c] = from.rot_grad[c];
+    to.trans_grad[c] = from.trans_grad[c];
+  }
+}
 
 int octant_of(Vec3 p, Vec3 center) {
   return (p.x > center.x ? 1 : 0) | (p.y > center.y ? 2 : 0) | (p.z > center.z ? 4 : 0);
@@ -42,15 +57,7 @@ uint32_t Octree::insert(const Record& r, OctreeCounters& counters) {
   const uint32_t index = records_.allocate();
   StoredRecord& slot = records_.block_of(index).slot[index % RecordBlock::kSize];
   // Plain stores: no reader can reach the slot until append() publishes it with release.
-  slot.position = r.position;
-  slot.normal = r.normal;
-  slot.radius = r.radius;
-  slot.level = r.level;
-  slot.irradiance = r.irradiance;
-  for (int c = 0; c < 3; ++c) {
-    slot.rot_grad[c] = r.rot_grad[c];
-    slot.trans_grad[c] = r.trans_grad[c];
-  }
+  copy_record_fields(slot, r);
   slot.checksum = record_checksum(r);
 
   const float influence = accuracy_ * r.radius;
@@ -176,7 +183,7 @@ void Octree::gather(Vec3 centre, float reach, uint32_t level, CandidateSet& out)
   std::vector<uint32_t>& ids = out.gather_scratch();
   ids.clear();
   // Plain floats, not Vec3: Vec3's default member initializers would zero the whole stack on
-  // every gather (6.5 KB; measured: a third of the gather's time).
+  // every gather (6.5 KB, a large share of the gather's time).
   struct Visit {
     uint32_t node;
     float x, y, z, half;
@@ -219,15 +226,7 @@ void Octree::gather(Vec3 centre, float reach, uint32_t level, CandidateSet& out)
 Record Octree::record(uint32_t id) const {
   const StoredRecord& stored_record = stored(id);
   Record r;
-  r.position = stored_record.position;
-  r.normal = stored_record.normal;
-  r.radius = stored_record.radius;
-  r.level = stored_record.level;
-  r.irradiance = stored_record.irradiance;
-  for (int c = 0; c < 3; ++c) {
-    r.rot_grad[c] = stored_record.rot_grad[c];
-    r.trans_grad[c] = stored_record.trans_grad[c];
-  }
+  copy_record_fields(r, stored_record);
   return r;
 }
 

@@ -19,7 +19,7 @@ struct TraAccess {
 }  // namespace
 
 std::unique_ptr<IrradianceCache> make_tra_cache(const CacheConfig& c) {
-  if (c.threads != 1) fail("the traditional cache (tra) is single-threaded; use one thread or another variant");
+  check_threads(CacheVariant::tra, c.threads, "", "use one thread or another variant");
   return std::make_unique<OctreeCache<TraAccess>>(CacheVariant::tra, c);
 }
 

@@ -58,8 +58,8 @@ void check_output_files(const Options& o) {
 }
 
 void check_combinations(const Options& o, const SceneDesc& desc, CacheVariant variant) {
-  if (variant == CacheVariant::tra && o.threads && *o.threads > 1)
-    fail("--cache tra: the traditional cache is single-threaded; use --threads 1 or another variant");
+  if (o.threads)
+    check_threads(variant, *o.threads, "--cache " + std::string(variant_name(variant)) + ": ", "use --threads 1 or another variant");
   if ((!o.cache_in.empty() || !o.cache_out.empty()) && desc.render.gi != GiMode::ic)
     fail(std::string(o.cache_in.empty() ? "--cache-out" : "--cache-in") + ": needs --gi ic");
 }
@@ -80,9 +80,9 @@ void warn(const Options& o, RenderStats& stats, const std::string& warning) {
   if (!o.quiet) std::cerr << "icrender: warning: " << stats.warnings.back() << "\n";
 }
 
-// --deterministic when given; free otherwise. Determinism costs 2-15% on diffuse scenes but
-// 1.2-2.5x where mirrors and glossy surfaces make most records in the final pass, whose tiles
-// cannot share them (perf/results/determinism.md): above the 10% that would make it the default.
+// --deterministic when given; free otherwise. Determinism costs render time, most where mirrors
+// and glossy surfaces make most records in the final pass, whose tiles cannot share them
+// (perf/determinism): too much for it to be the default.
 bool deterministic_mode(const Options& o) { return o.deterministic && !o.free; }
 
 // ICRENDER_RENDER_ALONE set to anything but "" or "0": the render waits for the image module.
@@ -92,11 +92,11 @@ bool render_alone() {
 }
 
 // --threads when given. Otherwise every core TBB may use (its default concurrency, which follows
-// the process's affinity mask), shared among the ranks mpirun started on this machine; and 1 for
+// the process's affinity mask), shared among the ranks mpirun started on this node; and 1 for
 // the traditional cache, which is single-threaded.
 int thread_count(const Options& o, CacheVariant variant) {
   if (o.threads) return *o.threads;
-  if (variant == CacheVariant::tra) return 1;
+  if (max_threads(variant)) return max_threads(variant);
   return std::max(1, tbb::info::default_concurrency() / processes_on_this_machine());
 }
 
@@ -213,7 +213,7 @@ int run_render(const Options& o, Cluster& cluster) {
     // Textures and the output image need the image module: load it while the meshes load (not
     // before: a refused scene file or option costs no module load). Only rank 0 writes images;
     // another rank loads the module when a texture needs it (scene/texture.cpp), and not at all
-    // for a scene without textures (its load is 0.45 s of CPU that the ranks' cores share).
+    // for a scene without textures (its load takes CPU time that the ranks' cores share).
     if (cluster.root()) image_module.emplace();
     scene = load_scene(desc, textures);
   } catch (...) {
@@ -246,15 +246,11 @@ int run_render(const Options& o, Cluster& cluster) {
   Renderer& renderer = *renderer_slot;
   if (cluster.root() && renderer.lights().empty()) warn(o, stats, "the scene has no light; the image will be black");
 
-  // The render starts while the image module still loads (0.35-0.45 s of one core in the dynamic
-  // loader): a user waits less that way (Cornell at 300x200 and 2 threads: 0.42 s wall, against
-  // 0.57 s when the render waited), though render_s then holds the load's share of the cores
-  // (0.31 s, against 0.17 s alone). ICRENDER_RENDER_ALONE=1 waits for the module first, so that
-  // render_s and render_cpu_s are the render's alone: the perf/ scripts that compare render times
-  // set it.
-  // Ranks of a distributed render always wait: ranks that share a machine share its cores
-  // (measured: 2 ranks of 1 thread on 2 cores, Cornell's render_s 1.31 s against 1.19 for one
-  // process).
+  // The render starts while the image module still loads (part of a core in the dynamic
+  // loader): a user waits less that way, though render_s then holds the load's share of the
+  // cores. ICRENDER_RENDER_ALONE=1 waits for the module first, so that render_s and
+  // render_cpu_s are the render's alone: the perf/ scripts that compare render times set it.
+  // Ranks of a distributed render always wait: ranks that share a machine share its cores.
   if (image_module && (render_alone() || cluster.size() > 1)) {
     const auto t_wait = Clock::now();
     image_module->finish();

@@ -41,13 +41,7 @@ double render_deterministic_frame(const PassContext& final_pass, const std::vect
                                   Cluster& cluster) {
   const auto tiles = make_tiles(final_pass.shading.camera.width(), final_pass.shading.camera.height(), final_pass.tile);
   const auto start = Clock::now();
-  for (const int stride : overture_strides) {
-    PassContext overture = final_pass;
-    overture.film = nullptr;
-    overture.stride = stride;
-    overture.progress = nullptr;
-    run_and_publish(overture, tiles, cluster);
-  }
+  for (const int stride : overture_strides) run_and_publish(final_pass.overture(stride), tiles, cluster);
   const double overture_seconds = seconds_since(start);
   run_and_publish(final_pass, tiles, cluster);
   // Each rank's film holds its own tiles and is black elsewhere: the sum is rank 0's image.

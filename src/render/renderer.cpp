@@ -86,11 +86,7 @@ Film Renderer::render_frame_in_arena(RenderStats& stats) {
     overture_seconds = render_deterministic_frame(final_pass, strides, *cluster_);
   } else {
     if (overture) {
-      PassContext overture_pass = final_pass;
-      overture_pass.film = nullptr;
-      overture_pass.stride = kOvertureStride;
-      overture_pass.progress = nullptr;
-      run_pass(overture_pass);
+      run_pass(final_pass.overture(kOvertureStride));
       overture_seconds = seconds_since(start);
     }
     run_pass(final_pass);

@@ -131,7 +131,7 @@ std::optional<long long> parse_index(std::string_view token) {
 }
 
 // The whole file in one allocation of its size: a growing buffer and its copy would touch three
-// times the pages, and a fresh page costs a fault (~12 us on the machines we measure).
+// times the pages, and a fresh page costs a fault.
 std::string read_text(const std::filesystem::path& file, const std::string& what) {
   std::error_code ec;
   const bool regular = std::filesystem::is_regular_file(file, ec);
@@ -266,31 +266,33 @@ struct MaterialRange {
   }
 };
 
-// A material's map_Kd, resolved against the OBJ's folder and read once per OBJ; -1 without one,
-// and -1 for one that names no file, which is added to `missing`.
-int kd_texture(Scene& scene, TextureCache& cache, const MeshDesc& mesh, const tinyobj::material_t& m,
-               const std::string& obj, std::vector<MissingTexture>& missing) {
-  if (m.diffuse_texname.empty()) return -1;
-  const auto file = mesh.path.parent_path() / m.diffuse_texname;
+// One of a material's maps (map_Kd, map_d: `texname`), resolved against the OBJ's folder and
+// read once per OBJ; -1 without one, and -1 for one that names no file, which is added to
+// `missing`. `what` names it in messages ("OBJ: material 'name'[: map_d]").
+int material_texture(Scene& scene, TextureCache& cache, const MeshDesc& mesh, const tinyobj::material_t& m,
+                     const std::string& texname, const std::string& what, std::vector<MissingTexture>& missing,
+                     Texture::Values values) {
+  if (texname.empty()) return -1;
+  const auto file = mesh.path.parent_path() / texname;
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec)) {
-    missing.push_back({mesh.path, m.diffuse_texname, m.name});
+    missing.push_back({mesh.path, texname, m.name});
     return -1;
   }
-  return load_texture_once(scene, cache, file, obj + ": material '" + m.name + "'");
+  return load_texture_once(scene, cache, file, what, values);
 }
 
-// A material's map_d as a coverage texture, like kd_texture.
+int kd_texture(Scene& scene, TextureCache& cache, const MeshDesc& mesh, const tinyobj::material_t& m,
+               const std::string& obj, std::vector<MissingTexture>& missing) {
+  return material_texture(scene, cache, mesh, m, m.diffuse_texname, obj + ": material '" + m.name + "'", missing,
+                          Texture::Values::color);
+}
+
+// A material's map_d as a coverage texture.
 int alpha_texture(Scene& scene, TextureCache& cache, const MeshDesc& mesh, const tinyobj::material_t& m,
                   const std::string& obj, std::vector<MissingTexture>& missing) {
-  if (m.alpha_texname.empty()) return -1;
-  const auto file = mesh.path.parent_path() / m.alpha_texname;
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) {
-    missing.push_back({mesh.path, m.alpha_texname, m.name});
-    return -1;
-  }
-  return load_texture_once(scene, cache, file, obj + ": material '" + m.name + "': map_d", Texture::Values::coverage);
+  return material_texture(scene, cache, mesh, m, m.alpha_texname, obj + ": material '" + m.name + "': map_d", missing,
+                          Texture::Values::coverage);
 }
 
 // Materials adjusted at load ("'name'", "'name' (illum 11)"), by what was adjusted: warned
