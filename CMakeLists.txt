@@ -29,8 +29,7 @@ if(ICRENDER_ASAN)
 endif()
 
 # Link-time optimisation in optimised builds (not the sanitizer ones): calls between the parts'
-# libraries (Vec3 arguments, small accessors) are inlined across files. Measured on 2026-12-17,
-# 2 cores: render_s 0.93x Cornell, 0.95x Sponza at defaults, images bit-identical.
+# libraries (Vec3 arguments, small accessors) are inlined across files; images stay bit-identical.
 option(ICRENDER_LTO "Link-time optimisation in Release and RelWithDebInfo builds" ON)
 if(ICRENDER_LTO AND CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo)$"
    AND NOT (ICRENDER_TSAN OR ICRENDER_ASAN OR ICRENDER_FUZZ))
@@ -94,7 +93,7 @@ icr_part(core LIBS TBB::tbb Threads::Threads ${CMAKE_DL_LIBS}
           src/core/module.cpp src/core/large_buffer.cpp)
 set_target_properties(icr_core PROPERTIES POSITION_INDEPENDENT_CODE ON)  # the image module links it too
 
-# The image module: the only code that links OpenImageIO (263 shared libraries, 0.45 s to load),
+# The image module: the only code that links OpenImageIO (hundreds of shared libraries, slow to load),
 # dlopen'ed on first use (core/image_codec.h); it lives beside the icrender executable (installed:
 # lib/icrender/, core/module.h).
 add_library(icrender_oiio MODULE src/oiio/oiio_codec.cpp)

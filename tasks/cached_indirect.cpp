@@ -18,8 +18,8 @@ namespace {
 constexpr double kPreemptedLookupSeconds = 20e-6;
 
 // What a timed interval costs beyond the work inside it (the tail of one clock read and the
-// head of the next: about 30 ns on this host's kvm-clock, a fifth of a lookup): the smallest
-// of many back-to-back intervals, measured once and subtracted from each timed lookup.
+// head of the next, a sizeable part of a lookup on a virtual clock): the smallest of many
+// back-to-back intervals, taken once and subtracted from each timed lookup.
 double clock_overhead_seconds() {
   static const double overhead = [] {
     double least = 1.0;
@@ -52,7 +52,7 @@ bool lookup(const PassContext& pass, const SurfacePoint& sp, uint32_t level, Vec
 
 // A pixel's footprint on the surface at sp: a surface seen at a grazing angle stretches the
 // pixel along it by 1 / cos (counted up to 2x: a larger ball answers more samples but gives
-// every lookup more candidates; measured best).
+// every lookup more candidates).
 float surface_footprint(const PassContext& pass, const SurfacePoint& sp, float chain_length) {
   const Camera& camera = pass.shading.camera;
   float pixel = camera.pixel_footprint(sp.p);
@@ -109,9 +109,9 @@ Vec3 cached_indirect(const PassContext& pass, const SurfacePoint& sp, uint32_t l
                                              : lookup(pass, sp, level, e);
   if (timed) {
     const double seconds = seconds_since(start) - clock_overhead_seconds();
-    // A lookup takes 0.1-1 us. One timed across a preemption of this guest (milliseconds, a few
-    // in 80,000 on the Cornell box) was counted 16 times over and moved the share by up to 0.05
-    // from run to run; it is left out, as the time was not the lookup's.
+    // A lookup takes 0.1-1 us. One timed across a preemption (milliseconds) would count the
+    // preemption 16 times over and make the share vary from run to run; it is left out, as the
+    // time is not the lookup's.
     if (seconds < kPreemptedLookupSeconds) stats.interpolate_seconds += 16 * std::max(0.0, seconds);
   }
   if (found) {

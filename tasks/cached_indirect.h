@@ -14,20 +14,19 @@ namespace icr {
 // How far from the point of its gather a candidate set serves lookups, in pixel footprints at
 // that point (more where the surface is seen at a grazing angle). It changes no result, only
 // the cost: a larger ball serves more samples (of this pixel and the next ones along the row)
-// between gathers, but every lookup then weighs more candidates. Measured on the benchmark
-// Cornell box with the set kept from pixel to pixel: 2 and 3 gave the cheapest lookups (1.5:
-// 2.5x the gathers; 4: more candidates than the gathers saved).
+// between gathers, but every lookup then weighs more candidates: 3 balances the two on the
+// benchmark Cornell box (perf/lookups).
 constexpr float kCandidateReachPixels = 3.0f;
 
 // A tile's candidate sets: the last kSets gathered, so that lookups alternating between places
 // far apart each find theirs. A camera path with a glossy or specular event looks up at its hit
-// and again where the lobe's ray lands; with one set, the classroom (glossy floor and desks)
-// gathered afresh at 85% of its candidate lookups, and the gathers took a quarter of its samples.
+// and again where the lobe's ray lands; with one set, such a scene (the classroom's glossy
+// floor and desks) gathers afresh at most of its candidate lookups.
 //
 // Lookups seen through such events may still land far apart every time (a glossy lobe spreads
 // its rays over the room): once most of a tile's such lookups found no set to answer them, the
 // ones no set covers walk the octree instead of gathering a set that no other lookup would use
-// (a gather there cost about 2.6 us, several walks).
+// (a gather costs several walks).
 class NearbySets {
  public:
   // The set that covers a lookup at x of `level`, or null. `through_events`: the lookup is at a

@@ -26,8 +26,8 @@
 namespace icr {
 
 // How near the point of the pixel's lookup a sample must hit, in footprints on the surface: a
-// pixel's samples lie within about 1.4 of each other. Measured on Cornell: 82% of the camera
-// samples' lookups take their pixel's answer (2.0: 85%, with a fifth more image difference).
+// pixel's samples lie within about 1.4 of each other; a wider reach takes few more answers for
+// a larger image difference (perf/lookups).
 constexpr float kPixelReuseFootprints = 1.5f;
 
 class PixelIrradiance {

@@ -32,9 +32,8 @@ void sample_2d(int i, int n, uint32_t scramble, Rng& rng, bool progressive, floa
 }
 
 // The emitter choice of light sample i of n in a pixel, spread over [0, 1) as sample_2d spreads
-// the point on the emitter. With the choice random, a pixel's few samples often fell unevenly
-// on lights of similar share (the Conference room's six): at defaults, 300x200, its RMSE was
-// 0.0113 with the choice random and 0.0075 with it spread.
+// the point on the emitter: a random choice leaves a pixel's few samples unevenly spread over
+// lights of similar share (the Conference room's six).
 float pick_1d(int i, int n, uint32_t scramble, Rng& rng, bool progressive) {
   return progressive ? progressive_1d(uint32_t(i), scramble) : stratified_1d(i, n, scramble, rng.uniform());
 }
@@ -62,8 +61,8 @@ uint32_t pixel_key_of(const Camera& camera, int px, int py) { return uint32_t(py
 CameraSample begin_camera_sample(const ShadingContext& ctx, uint32_t slot, int px, int py, int sample, RayQuery& ray) {
   const RenderSettings& s = ctx.settings;
   const uint32_t pixel_key = pixel_key_of(ctx.camera, px, py);
-  // The sequences are scrambled by the seed too: the progressive ones draw nothing from rng, and
-  // without the seed they were the same for every --seed.
+  // The sequences are scrambled by the seed too: the progressive ones draw nothing from rng, so
+  // the seed is what makes them differ from one --seed to another.
   CameraSample cs{slot, sample, pixel_key, hash_combine(pixel_key, s.seed),
                   Rng(pixel_key, uint32_t(sample), 0xca3e + s.seed * 0x9e3779b9u)};
   float jx, jy;

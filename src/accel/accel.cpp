@@ -127,8 +127,8 @@ bool Accel::segment_occluded(Vec3 p, Vec3 n, Vec3 q, RayKind kind, RayCounts& co
 }
 
 // A ray Embree may see (finite origin, valid direction), counted and logged as cast. Inlined:
-// called, its Vec3 arguments went through the stack in pieces that the next load straddled (a
-// store-forwarding stall), 4% of a default render's samples.
+// called, its Vec3 arguments go through the stack in pieces that the next load straddles (a
+// store-forwarding stall).
 [[gnu::always_inline]] inline bool Accel::accept(const Vec3& o, const Vec3& d, float tfar, RayKind kind, bool occlusion,
                                                  RayCounts& counts) const {
   if (!valid_direction(d) || !is_finite(o)) return false;

@@ -2,8 +2,8 @@
  * accel.h: the Embree device and scene, built once from the Scene's triangle soup.
  * intersect() wraps rtcIntersect1, occluded() wraps rtcOccluded1, and intersect_coherent()
  * casts a run of neighbouring rays (a tile's camera rays) as one rtcIntersect1M stream with
- * Embree's coherent traversal, which perf/raylimit measured 2.3-2.8x faster than single rays
- * for camera rays (and no faster, or slower, for shadow and hemisphere rays). Rays with a non-finite
+ * Embree's coherent traversal, which pays for camera rays (and not for shadow and hemisphere
+ * rays: perf/raylimit). Rays with a non-finite
  * or zero direction are never handed to Embree (Debian's Embree asserts on them). Materials
  * with cut-outs (MTL d < 1, map_d) are seen through by every ray kind alike, through Embree's
  * intersection and occlusion filter functions, installed only when the scene has some.

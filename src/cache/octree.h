@@ -12,8 +12,8 @@
  * Placement (Ward's octree, stored the way pbrt stores it): a record whose influence sphere
  * has radius r (= a * R_i) is listed in every node of one depth that its sphere's bounding
  * box overlaps: the deepest depth whose nodes' half size is at least r (so 1 to 8 nodes; one
- * level deeper lists it in up to 27, which tests fewer entries per lookup but took three times
- * the memory, measured). A lookup then needs only the one path of nodes that contain the
+ * level deeper lists it in up to 27, which tests fewer entries per lookup but takes about three
+ * times the memory). A lookup then needs only the one path of nodes that contain the
  * point: every record whose sphere reaches the point is listed on that path exactly once. One of a record's entries, the
  * one on the path of its own position, is its home: walks over all records use home entries.
  *
@@ -100,8 +100,8 @@ class BlockPool {
 
 // A record in the pool: the fields of a record, with its checksum, in two cache lines. A lookup
 // or gather that gets past an entry's distance test reads every field, so one record's fields
-// sit together (measured on Cornell: the gather took 0.4 us less a call than with one array
-// per field, which spread a record over seven cache lines, all missed at that point).
+// sit together: one array per field would spread a record over seven cache lines, all missed
+// at that point.
 struct alignas(64) StoredRecord {
   uint32_t level;
   Vec3 normal;

@@ -2,9 +2,9 @@
  * malloc_conf.cpp: jemalloc's options, compiled into the executables that render (icrender,
  * icrender-lockstep, icrender-raylimit) when they link jemalloc (ICRENDER_JEMALLOC).
  *   thp:always          every heap mapping asks for transparent huge pages (MADV_HUGEPAGE). The
- *                       kernels we run on give huge pages only where asked (THP "madvise"), and
- *                       each fresh 4 KiB page costs a fault (~12 us here): loading a 331k-triangle
- *                       OBJ made ~44k of them, and takes half the time without.
+ *                       usual kernel setting gives huge pages only where asked (THP "madvise"),
+ *                       and each fresh 4 KiB page costs a fault: loading a large OBJ makes tens
+ *                       of thousands of them.
  *   metadata_thp:auto   jemalloc's own metadata too, once it is large.
  * MALLOC_CONF in the environment is read after these and overrides them.
  */

@@ -36,7 +36,7 @@ const ImageCodec& image_codec() {
 ImageCodecPreload::ImageCodecPreload() {
   // oneTBB dlopens its allocator and thread-pool server (libtbbmalloc, libirml) at first use.
   // dlopen calls run one at a time (the loader's lock), so TBB's would wait behind the module's
-  // load (about 0.45 s): have TBB load them first.
+  // load: have TBB load them first.
   tbb::task_group warm_up;
   warm_up.run([] {});
   warm_up.wait();

@@ -1,15 +1,15 @@
 /*
  * image_codec.h: reading and writing image files through a module loaded on first use.
  *
- * OpenImageIO brings 260 shared libraries whose loading and relocation cost about 0.45 s per
- * process. The executable therefore does not link it: the codec (src/oiio, built as the
+ * OpenImageIO brings hundreds of shared libraries whose loading and relocation take a large part
+ * of a second per process. The executable therefore does not link it: the codec (src/oiio, built as the
  * module libicrender_oiio.so) is dlopen'ed the first time an image is read or written, and
  * ImageCodecPreload starts that load early, in a thread of its own (not a TBB task: the render
  * arena caps TBB's workers at the render's thread count, and a task would wait for a free
  * one), so that it overlaps the scene loading (and the render, when the caller leaves a core
- * free; otherwise the caller calls finish() before rendering). It runs at normal priority: at
- * nice 19 it starved on a busy machine while holding the loader's lock, and whoever needed an
- * image then waited seconds. oneTBB is started before it (see the constructor): the loader's
+ * free; otherwise the caller calls finish() before rendering). It runs at normal priority: at a low
+ * priority it can starve while holding the loader's lock, and whoever needs an image then waits
+ * for it. oneTBB is started before it (see the constructor): the loader's
  * lock is one for all dlopen calls. --version, --help and refusals of bad options never load
  * the module.
  *

@@ -3,10 +3,9 @@
  * that asks for 2 MiB transparent huge pages where the kernel grants them on request
  * (/sys/kernel/mm/transparent_hugepage/enabled: madvise or always).
  *
- * Why: every fresh 4 KiB page costs a fault when first touched. On this project's 2-core guest
- * a fault takes about 12 us, 3 ms a MiB: a 600x400 film's 2.9 MB took 9-15 ms to zero, in
- * huge pages 0.4 ms. Buffers under kLargeBufferBytes take the ordinary allocator; larger ones
- * are rounded up to whole huge pages (a film of 2.9 MB reserves 4 MiB).
+ * Why: every fresh 4 KiB page costs a fault when first touched, microseconds each; a huge page
+ * takes one fault for 2 MiB. Buffers under kLargeBufferBytes take the ordinary allocator;
+ * larger ones are rounded up to whole huge pages (a film of 2.9 MB reserves 4 MiB).
  */
 #pragma once
 #include <cstddef>

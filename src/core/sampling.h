@@ -37,8 +37,8 @@ void stratum_2d(int i, int n, uint32_t scramble, int& sx, int& sy);
 // per `scramble` (Burley 2020). Every prefix of 2^k points is a (0,k,2)-net: one point in each
 // cell of every 2^a x 2^(k-a) grid, rows and columns alike. So a pixel may stop after any round
 // (adaptive sampling), where stratum_2d's strata are even only once all n*n are taken. Roberts'
-// R2, used before, left gaps of 3/64 in its second coordinate at 64 points (0.5698 is close to
-// 4/7): a pixel under a horizontal edge, such as a light's, was off by a sample in 64.
+// R2 leaves gaps of 3/64 in its second coordinate at 64 points (0.5698 is close to 4/7): a
+// pixel under a horizontal edge, such as a light's, is off by a sample in 64.
 void progressive_2d(uint32_t i, uint32_t scramble, float& u, float& v);
 
 // Point i of a progressive 1D sequence in [0, 1) (van der Corput's, Owen-scrambled per

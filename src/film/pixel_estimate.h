@@ -52,8 +52,8 @@ class PixelEstimate {
 
 // Adaptive sampling's schedule for a maximum of `max_spp` samples: every pixel takes
 // adaptive_min_samples() first, then is tested after every adaptive_batch() more
-// (tasks/tile_trace.cpp). 8 first samples, not 16: on the benchmark Cornell box at --spp 64
-// a first round of 16 cost 1.3x the render time of 8 for 0.9x its RMSE (perf/quality).
+// (tasks/tile_trace.cpp). 8 first samples: a first round of 16 costs more render time than
+// the error it saves (perf/quality).
 inline int adaptive_min_samples(int max_spp) { return std::min(max_spp, std::max(8, max_spp / 8)); }
 inline int adaptive_batch(int max_spp) { return std::max(4, max_spp / 16); }
 

@@ -25,8 +25,8 @@
  * radiance, every hit at distance d) gives R = d as the harmonic mean does. The influence radius
  * is then a R, clamped by the gradient and the image as for Ward's (cache_insert.h). Round: the
  * record reaches as far as its shortest axis allows. Elliptical records (a reach per
- * eigenvector, up to 4:1) were built and measured: at equal error they needed 1.02x (Cornell)
- * and 1.14x (Sponza) these round records' count, so the cache keeps one radius. Not built: the
+ * eigenvector, up to 4:1) need more records than round ones at equal error, so the cache
+ * keeps one radius. Not built: the
  * occlusion terms of Schwarzhaupt et al.'s full Occlusion Hessian (the neighbour rule above
  * stands in for them).
  */

@@ -7,7 +7,7 @@
  * one shared counter, so a slow rank takes fewer), the records each rank made in the pass
  * (gathered by every rank, grouped by tile), and at the end of the frame the film (summed onto
  * rank 0: each rank's film holds its own tiles and is black elsewhere, so the sum is exact).
- * Ranks are assumed to run the same build on the same kind of machine (records travel as
+ * Ranks are assumed to run the same build on the same kind of CPU (records travel as
  * bytes).
  *
  * Collective calls must be made by every rank in the same order. next_tile() may be called
@@ -61,7 +61,7 @@ class Cluster {
   [[noreturn]] virtual void abort(int code) = 0;
 };
 
-// The processes mpirun started on this machine (OMPI_COMM_WORLD_LOCAL_SIZE), this one among
+// The processes mpirun started on this node (OMPI_COMM_WORLD_LOCAL_SIZE), this one among
 // them; 1 when no launcher says.
 int processes_on_this_machine();
 

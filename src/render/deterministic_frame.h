@@ -8,9 +8,7 @@
  * the tile size, half of it, ... down to 2 pixels, so that most records come from passes whose
  * samples lie far apart and rarely compute one spot twice. The finest stride is half the free
  * mode's (4): the final pass's records cannot be shared between tiles, so the overture should
- * leave it less to do (measured on Cornell at 600x400: overture down to 4 made 12% more records
- * than the free mode, down to 2 made 5% more, down to 1 made 3% more but the overture took
- * longer than it saved).
+ * leave it less to do (a stride of 1 would save few more records than it costs; perf/determinism).
  */
 #pragma once
 #include <vector>
