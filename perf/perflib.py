@@ -1,7 +1,8 @@
 """perflib.py: the one library of the perf/ scripts; each script is a main() over it.
 
-- Set-up: `parser()` (every script's --quick, --build DIR, --results DIR and, where asked, --extra),
-  `parse_args()`, `use_build()`, `output_base()`, `require_binary()`, `require_tool()`,
+- Set-up: `parser()` (every script's --quick, --build DIR, --results DIR and, where asked, --extra
+  and the shared --scenes, --runs, --threads and --base REV), `base_build()` and `require_base()`
+  (another commit built in a worktree of its own, to compare against), `parse_args()`, `use_build()`, `output_base()`, `require_binary()`, `require_tool()`,
   `require_program()` (a Debian package's program, e.g. perf or povray), `pyplot()` (matplotlib,
   or how to install it).
 - Scenes: `SCENES` (the paper's scenes and their stand-ins), `shipped_scenes()` (scenes/*.json), `select_scenes()`, `missing_meshes()` /
@@ -64,11 +65,14 @@ def use_build(folder):
 use_build(os.environ.get("ICRENDER_BUILD", os.path.join(ROOT, "build")))
 
 
-def parser(doc, quick, extra=None, results=True):
+def parser(doc, quick, extra=None, results=True, scenes=None, runs=None, threads=None, base=False):
     """An ArgumentParser with the script's doc block as --help and the options every script has:
     --quick (its help: `quick`), --build DIR, --results DIR (unless results=False: a script that
     writes no results file); --extra ARGS (more icrender arguments, split at spaces) when `extra`
-    gives its help."""
+    gives its help. The shared options, each where the script gives its default: --scenes
+    (`scenes`: comma-separated scene names, "" for every scenes/*.json), --runs (`runs`: rounds or
+    timing samples), --threads (`threads`: an int, or a string of comma-separated counts), and
+    --base REV (`base`: the commit to compare against, built by base_build())."""
     p = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--quick", action="store_true", help=quick)
     p.add_argument("--build", default=None, metavar="DIR",
@@ -78,7 +82,52 @@ def parser(doc, quick, extra=None, results=True):
                        help="folder for the outputs (default perf/results; the file names stay the same)")
     if extra:
         p.add_argument("--extra", default="", metavar="ARGS", help=extra)
+    if scenes is not None:
+        p.add_argument("--scenes", default=scenes, metavar="NAMES",
+                       help="comma-separated scene names (scenes/*.json stems; default %s)" % (scenes or "all"))
+    if runs is not None:
+        p.add_argument("--runs", type=int, default=runs, help="rounds or timing samples (default %d)" % runs)
+    if threads is not None:
+        p.add_argument("--threads", type=type(threads), default=threads, help="render threads (default %s)" % threads)
+    if base:
+        p.add_argument("--base", default=None, metavar="REV",
+                       help="the commit to compare against (any git revision), built in a worktree of its own "
+                            "under build-base/ and kept there for the next run")
     return p
+
+
+def base_build(rev):
+    """The build folder of commit `rev`: checked out in a worktree of its own
+    (build-base/SHA/src, detached) and built there (build-base/SHA/build, Release, icrender and the
+    perf/ tools), once; later calls reuse it. Exits with git's or the build's message when either
+    fails."""
+    sha = subprocess.run(["git", "-C", ROOT, "rev-parse", "--verify", rev + "^{commit}"],
+                         capture_output=True, text=True)
+    if sha.returncode != 0:
+        sys.exit("perf: --base %s: not a commit (%s)" % (rev, sha.stderr.strip()))
+    sha = sha.stdout.strip()
+    top = os.path.join(ROOT, "build-base", sha[:12])
+    src, build = os.path.join(top, "src"), os.path.join(top, "build")
+    if os.access(os.path.join(build, "icrender"), os.X_OK):
+        return build
+    if not os.path.isdir(src):
+        os.makedirs(top, exist_ok=True)
+        subprocess.run(["git", "-C", ROOT, "worktree", "add", "--detach", src, sha], check=True)
+    launcher = ["-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"] if shutil.which("ccache") else []
+    print("perf: building %s in %s" % (sha[:12], build), file=sys.stderr)
+    steps = [["cmake", "-S", src, "-B", build, "-DCMAKE_BUILD_TYPE=Release", "-DICRENDER_TESTS=OFF"] + launcher,
+             ["cmake", "--build", build, "-j%d" % (os.cpu_count() or 2)]]
+    for step in steps:
+        if subprocess.run(step, stdout=subprocess.DEVNULL).returncode != 0:
+            sys.exit("perf: --base %s: the build failed (%s)" % (rev, " ".join(step)))
+    return build
+
+
+def require_base(a):
+    """The build folder of --base, or an exit that asks for it."""
+    if not a.base:
+        sys.exit("perf: name the commit to compare against: --base REV (e.g. --base main)")
+    return base_build(a.base)
 
 
 def parse_args(p, argv=None):
