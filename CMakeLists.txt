@@ -108,11 +108,11 @@ icr_part(light DEPENDS core scene accel SOURCES src/light/lights.cpp src/light/e
 icr_part(cache DEPENDS core LIBS TBB::tbb
   SOURCES src/cache/octree.cpp src/cache/candidates.cpp src/cache/record_weights.cpp src/cache/cache.cpp src/cache/tra.cpp src/cache/lck.cpp src/cache/lw.cpp
           src/cache/wf.cpp src/cache/cache_file.cpp)
-icr_part(gi DEPENDS core scene accel light cache SOURCES src/gi/record_compute.cpp src/gi/hessian.cpp src/gi/path_tracer.cpp)
+icr_part(gi DEPENDS core scene accel light cache SOURCES src/gi/record_compute.cpp src/gi/hessian.cpp src/gi/path_tracer.cpp src/gi/camera_path.cpp)
 icr_part(film DEPENDS core SOURCES src/film/film.cpp src/film/image_io.cpp)
 icr_part(tasks DIR tasks DEPENDS core scene accel light cache gi film LIBS TBB::tbb
   SOURCES tasks/tile_trace.cpp tasks/cached_indirect.cpp tasks/irradiance_evaluate.cpp tasks/cache_insert.cpp
-          tasks/task_graph.cpp tasks/camera_path.cpp tasks/tile_records.cpp tasks/deterministic_pass.cpp)
+          tasks/tile_loop.cpp tasks/tile_records.cpp tasks/deterministic_pass.cpp)
 icr_part(render DEPENDS core scene accel light cache gi film tasks LIBS TBB::tbb nlohmann_json::nlohmann_json
   SOURCES src/render/renderer.cpp src/render/animation.cpp src/render/stats.cpp src/render/deterministic_frame.cpp
           src/render/cluster.cpp)

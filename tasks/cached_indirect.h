@@ -7,7 +7,7 @@
 #include "accel/surface.h"
 #include "cache/candidates.h"
 #include "tasks/pass_context.h"
-#include "tasks/pixel_irradiance.h"
+#include "cache/pixel_irradiance.h"
 
 namespace icr {
 

@@ -6,7 +6,7 @@
 #include <tbb/parallel_pipeline.h>
 #include <tbb/task_arena.h>
 
-#include "tasks/task_graph.h"
+#include "tasks/tile_loop.h"
 
 namespace icr {
 

@@ -1,6 +1,6 @@
 /*
  * deterministic_pass.h: one pass of a deterministic render (--deterministic). Like run_pass
- * (task_graph.h), one task per tile, in the same tile loop, but the tiles share nothing they
+ * (tile_loop.h), one task per tile, in the same tile loop, but the tiles share nothing they
  * compute during the pass: each reads the shared cache, which no one writes meanwhile, and its
  * own TileRecords (tile_records.h). What a tile computes then depends on the tile and the
  * cache's state at the pass's start alone, never on which thread ran it or when.

@@ -9,7 +9,7 @@
 #include "core/sampling.h"
 #include "film/pixel_estimate.h"
 #include "gi/path_tracer.h"
-#include "tasks/camera_path.h"
+#include "gi/camera_path.h"
 #include "tasks/cached_indirect.h"
 
 namespace icr {

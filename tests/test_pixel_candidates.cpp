@@ -5,7 +5,7 @@
  * and in the same order (hits and misses are exactly the walk's).
  *  - sample (each sample interpolates from its tile's gathered candidate set): pixels equal up
  *    to float summation order (relative 1e-4);
- *  - pixel (a pixel's later samples take its last answer, tasks/pixel_irradiance.h): the image
+ *  - pixel (a pixel's later samples take its last answer, cache/pixel_irradiance.h): the image
  *    within a small fraction of its own pixel noise of the walk's (bands below).
  * The sets and the pixels' answers must also really serve: every camera sample's lookup comes
  * from the set, one gather serves more than one pixel, and most samples take their pixel's answer.

@@ -4,7 +4,7 @@
  * estimation at every vertex, emission counted only through direct lighting, and the sky, as
  * in the cache, through escaping rays wherever a further bounce follows (Lights::Sky). Like the
  * cache's hemisphere rays, its rays see only a surface's diffuse part Kd (mirrors, glass and
- * glossy lobes are followed from the camera only: tasks/camera_path.h; no caustics).
+ * glossy lobes are followed from the camera only: gi/camera_path.h; no caustics).
  */
 #pragma once
 #include "accel/surface.h"

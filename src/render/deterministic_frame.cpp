@@ -5,7 +5,7 @@
 
 #include "core/clock.h"
 #include "tasks/deterministic_pass.h"
-#include "tasks/task_graph.h"
+#include "tasks/tile_loop.h"
 
 namespace icr {
 

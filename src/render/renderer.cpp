@@ -12,7 +12,7 @@
 #include "core/clock.h"
 #include "core/progress.h"
 #include "render/deterministic_frame.h"
-#include "tasks/task_graph.h"
+#include "tasks/tile_loop.h"
 
 namespace icr {
 namespace {

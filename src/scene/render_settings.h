@@ -31,7 +31,7 @@ enum class ErrorMetric { ward, hessian };
 //   sample  every sample interpolates, from its tile's gathered candidate set (the same hits,
 //           misses and, to float summation order, values as the walk);
 //   pixel   a pixel's later samples on the same surface take its last interpolated value where
-//           that lookup's anchor record is valid at their own point too (tasks/pixel_irradiance.h):
+//           that lookup's anchor record is valid at their own point too (cache/pixel_irradiance.h):
 //           the same hits and misses, so the same records; values within a pixel's variation.
 enum class LookupMode { walk, sample, pixel };
 

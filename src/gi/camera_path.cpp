@@ -1,7 +1,7 @@
 /*
  * camera_path.cpp: see camera_path.h.
  */
-#include "tasks/camera_path.h"
+#include "gi/camera_path.h"
 
 #include "light/lobe_light.h"
 #include "scene/bsdf.h"

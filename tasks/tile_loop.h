@@ -1,5 +1,5 @@
 /*
- * task_graph.h: the tile loop of a rendering pass, a tbb::parallel_for with one task per tile
+ * tile_loop.h: the tile loop of a rendering pass, a tbb::parallel_for with one task per tile
  * (the tiles share no dependency, so no flow graph): each task is a tile trace, and a cache
  * miss inside one runs the irradiance-evaluate tasks (hemisphere rows) and then the cache
  * insert. Work stealing balances the tiles over the arena's threads. The same loop serves

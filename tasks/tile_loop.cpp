@@ -1,7 +1,7 @@
 /*
- * task_graph.cpp: see task_graph.h.
+ * tile_loop.cpp: see tile_loop.h.
  */
-#include "tasks/task_graph.h"
+#include "tasks/tile_loop.h"
 
 #include <numeric>
 
