@@ -17,6 +17,7 @@
 #include "core/progress.h"
 #include "film/film.h"
 #include "gi/context.h"
+#include "tasks/thread_stats.h"
 #include "tasks/tile_records.h"
 
 namespace icr {

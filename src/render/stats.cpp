@@ -79,7 +79,7 @@ nlohmann::json stats_to_json(const RenderStats& s) {
   j["cache"] = {{"hemisphere_rays", r[int(RayKind::hemisphere)]},
                 // The lookups' share of the render's CPU seconds (interpolate_s is itself CPU time).
                 {"lookup_share_of_render_cpu", s.render_cpu_s > 0 ? s.totals.interpolate_seconds / s.render_cpu_s : 0.0}};
-  // The settings and counters declared with a stats key (render_settings.h, gi/context.h).
+  // The settings and counters declared with a stats key (render_settings.h, thread_stats.h).
   write_settings(j, s.settings);
   s.totals.for_each_counter([&](const char* key, auto value) { j[nlohmann::json::json_pointer(key)] = value; });
   if (s.has_cache) {

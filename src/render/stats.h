@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cache/cache.h"
-#include "gi/context.h"
+#include "tasks/thread_stats.h"
 #include "scene/render_settings.h"
 #include "render/cluster.h"
 #include "scene/scene.h"
