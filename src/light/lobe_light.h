@@ -7,7 +7,7 @@
  * - lobe sampling: the lobe's own ray, the emitter it reaches (or, where it escapes, the sky and
  *   the sun's disc) counted with the complementary weight p_lobe^2 / (p_lobe^2 + p_light^2).
  * Each emitter kind is its own integrand with its own light strategy, so the weights pair the
- * lobe with that kind's strategy alone. The camera path (tasks/camera_path.cpp) uses the halves,
+ * lobe with that kind's strategy alone. The camera path (gi/camera_path.cpp) uses the halves,
  * since the lobe's ray goes on as the path; lobe_direct() combines them into one estimator, or
  * gives either strategy alone and unweighted (for the tests).
  */
