@@ -50,11 +50,11 @@ endif()
 # sanitizer builds (their runtimes record source paths) nor Debug (assert messages name files).
 if(NOT (ICRENDER_TSAN OR ICRENDER_ASAN OR ICRENDER_FUZZ) AND NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
   add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-  set_tests_properties(install PROPERTIES LABELS install RUN_SERIAL ON TIMEOUT 300
+  set_tests_properties(install PROPERTIES LABELS "image;install" RUN_SERIAL ON TIMEOUT 300
                        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()
-icr_test(test_view_contract LABELS cli view TIMEOUT 120)
+icr_test(test_view_contract LABELS image cli view TIMEOUT 120)
 target_link_libraries(test_view_contract PRIVATE PkgConfig::HTTPLIB)
 add_test(NAME test_view_browser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/run.sh $<TARGET_FILE:icrender>
          ${PROJECT_SOURCE_DIR}/scenes/cornell.json ${CMAKE_CURRENT_BINARY_DIR}/view_browser.png)
-set_tests_properties(test_view_browser PROPERTIES LABELS "view;browser" TIMEOUT 90 SKIP_RETURN_CODE 77)
+set_tests_properties(test_view_browser PROPERTIES LABELS "image;view;browser" TIMEOUT 90 SKIP_RETURN_CODE 77)
