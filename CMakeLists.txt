@@ -46,6 +46,7 @@ find_package(TBB REQUIRED)
 find_package(Threads REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(tinyobjloader REQUIRED)
+find_package(TinyGLTF REQUIRED)  # Debian's libtinygltf-dev: a shared library, images left to OpenImageIO
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -100,9 +101,10 @@ add_library(icrender_oiio MODULE src/oiio/oiio_codec.cpp)
 target_link_libraries(icrender_oiio PRIVATE icr_core PkgConfig::OIIO)
 set_target_properties(icrender_oiio PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
-icr_part(scene DEPENDS core LIBS tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json
+icr_part(scene DEPENDS core LIBS tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json
   SOURCES src/scene/assets.cpp src/scene/camera.cpp src/scene/texture.cpp src/scene/texture_loads.cpp src/scene/mesh.cpp
-          src/scene/json_reader.cpp src/scene/scene_desc.cpp src/scene/scene.cpp src/scene/bsdf.cpp)
+          src/scene/json_reader.cpp src/scene/scene_desc.cpp src/scene/scene.cpp src/scene/bsdf.cpp src/scene/pbr.cpp
+          src/scene/gltf.cpp)
 icr_part(accel DEPENDS core scene LIBS embree TBB::tbb SOURCES src/accel/accel.cpp src/accel/ray_log.cpp)
 icr_part(light DEPENDS core scene accel SOURCES src/light/lights.cpp src/light/emitter_groups.cpp src/light/lobe_light.cpp)
 icr_part(cache DEPENDS core LIBS TBB::tbb

@@ -11,7 +11,9 @@
  */
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
+#include <functional>
 #include <fstream>
 #include <random>
 #include <set>
@@ -142,6 +144,45 @@ std::string cache_file(uint32_t version, uint64_t fingerprint, uint64_t count, c
                        bool bad_sum = false) {
   const std::string head = std::string("ICRCACHE") + raw(version) + raw(fingerprint) + raw(count) + body;
   return head + raw(fnv1a(head) + (bad_sum ? 1 : 0));
+}
+
+// --- glTF files made in code: the floor quad under a camera, and ways to break it ---
+
+// Its buffer: 4 positions (floats) then 6 indices (unsigned shorts); `nan` puts a NaN in the first.
+std::string gltf_bin(bool nan = false) {
+  float positions[] = {-1, 0, -1, -1, 0, 1, 1, 0, 1, 1, 0, -1};
+  if (nan) positions[0] = std::nanf("");
+  const uint16_t indices[] = {0, 1, 2, 0, 2, 3};
+  std::string bin(reinterpret_cast<const char*>(positions), sizeof positions);
+  return bin.append(reinterpret_cast<const char*>(indices), sizeof indices);
+}
+// Its JSON with `edit` applied; the buffer is m.bin (or, for a .glb, its BIN chunk).
+std::string gltf_json(const std::function<void(nlohmann::json&)>& edit = nullptr, bool glb = false) {
+  nlohmann::json j = nlohmann::json::parse(R"({"asset": {"version": "2.0"}, "scene": 0,
+    "scenes": [{"nodes": [0, 1]}],
+    "nodes": [{"mesh": 0}, {"camera": 0, "translation": [0, 1, 3]}],
+    "cameras": [{"type": "perspective", "perspective": {"yfov": 0.7, "znear": 0.1, "aspectRatio": 1.5}}],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1, "material": 0}]}],
+    "materials": [{"name": "floor", "emissiveFactor": [1, 1, 1]}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3"},
+                  {"bufferView": 1, "componentType": 5123, "count": 6, "type": "SCALAR"}],
+    "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48}, {"buffer": 0, "byteOffset": 48, "byteLength": 12}],
+    "buffers": [{"uri": "m.bin", "byteLength": 60}]})");
+  if (glb) j["buffers"][0].erase("uri");
+  if (edit) edit(j);
+  return j.dump();
+}
+std::string le32(uint32_t v) { return {char(v), char(v >> 8), char(v >> 16), char(v >> 24)}; }
+std::string glb_file() {
+  std::string json = gltf_json(nullptr, true);
+  json.append((4 - json.size() % 4) % 4, ' ');
+  const std::string bin = gltf_bin();
+  const std::string body = le32(uint32_t(json.size())) + "JSON" + json + le32(uint32_t(bin.size())) + std::string("BIN\0", 4) + bin;
+  return "glTF" + le32(2) + le32(uint32_t(12 + body.size())) + body;
+}
+const std::string kGltfArgs = "render {d}/m.gltf -o {d}/out.png --stats {d}/stats.json";
+Files gltf_with(const std::function<void(nlohmann::json&)>& edit, const std::string& bin = gltf_bin()) {
+  return {{"m.gltf", gltf_json(edit)}, {"m.bin", bin}};
 }
 
 struct Case {
@@ -373,6 +414,30 @@ std::vector<Case> cases() {
       {"output_is_folder", {{"out.png", kFolder}}, "", "", "out.png: exists and is not a regular file"},
       {"stats_folder_missing", {}, "render {d}/scene.json -o {d}/out.png --stats {d}/nodir/stats.json", "", "--stats"},
       {"stats_is_output", {}, "render {d}/scene.json -o {d}/out.png --stats {d}/out.png", "", "--stats"},
+      // --- glTF ---
+      {"gltf_glb_truncated", {{"m.glb", glb_file().substr(0, 70)}}, "render {d}/m.glb -o {d}/out.png", "", "m.glb: malformed glTF"},
+      {"gltf_buffer_shorter_than_views", gltf_with([](nlohmann::json& j) { j["bufferViews"][1]["byteLength"] = 40; }), kGltfArgs, "",
+       "m.gltf: bufferView 1 (mesh 0 primitive 0 indices) reaches byte 88 of buffer 0, which holds only 60 bytes"},
+      {"gltf_accessor_past_its_buffer", gltf_with([](nlohmann::json& j) { j["accessors"][0]["count"] = 40; }), kGltfArgs, "",
+       "m.gltf: accessor 0 (mesh 0 primitive 0 POSITION): 40 elements from byte 0 reach past bufferView 0"},
+      {"gltf_missing_image", gltf_with([](nlohmann::json& j) {
+         j["images"] = nlohmann::json::parse(R"([{"uri": "nope.png"}])");
+         j["textures"] = nlohmann::json::parse(R"([{"source": 0}])");
+         j["materials"][0]["pbrMetallicRoughness"] = nlohmann::json::parse(R"({"baseColorTexture": {"index": 0}})");
+       }), kGltfArgs, "", "m.gltf: texture not found in {d}: nope.png (material 'floor')"},
+      {"gltf_unknown_required_extension", gltf_with([](nlohmann::json& j) {
+         j["extensionsUsed"] = {"KHR_draco_mesh_compression"};
+         j["extensionsRequired"] = {"KHR_draco_mesh_compression"};
+       }), kGltfArgs, "", "m.gltf: requires the glTF extension KHR_draco_mesh_compression"},
+      {"gltf_nan_position", gltf_with(nullptr, gltf_bin(true)), kGltfArgs, "",
+       "m.gltf: mesh 0 primitive 0: POSITION (accessor 0) element 0 is not finite"},
+      {"gltf_index_past_vertices", gltf_with(nullptr, gltf_bin().substr(0, 48) + std::string("\0\0\1\0\7\0\0\0\2\0\3\0", 12)), kGltfArgs, "",
+       "m.gltf: mesh 0 primitive 0: index 7 at element 2 is past its 4 vertices"},
+      {"gltf_no_camera", gltf_with([](nlohmann::json& j) { j["scenes"][0]["nodes"] = {0}; }), kGltfArgs, "",
+       "m.gltf: the default scene has no camera"},
+      {"gltf_unknown_camera", gltf_with(nullptr), kGltfArgs, "--camera top", "--camera top: {d}/m.gltf has no camera of that name"},
+      {"gltf_not_json", {{"m.gltf", "{\"asset\": "}}, kGltfArgs, "", "m.gltf: malformed glTF"},
+      {"camera_for_scene_file", {}, "", "--camera top", "--camera top: names a camera of a glTF file"},
   };
 }
 
@@ -557,10 +622,27 @@ TEST(BadInputNotErrors, GoodLightsGiveNoWarning) {
 }
 
 // The note on unsupported MTL terms names the materials that use each (up to 3, then a count).
+// The glTF that the rows above break renders (its floor glows), and names what it ignores.
+TEST(BadInputNotErrors, TheGoodGltfRendersAndNotesWhatItIgnores) {
+  TempDir dir;
+  write_files(dir, gltf_with([](nlohmann::json& j) {
+    j["materials"][0]["extensions"] = nlohmann::json::parse(R"({"KHR_materials_clearcoat": {"clearcoatFactor": 1}})");
+  }));
+  const auto result = run_cli_in_process(substitute(kGltfArgs + " --width 30 --spp 2 --gi none", dir.path().string()));
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("icrender: note: unsupported material terms ignored: m.gltf: KHR_materials_clearcoat ('floor')"),
+            std::string::npos) << result.output;
+  const icr::Film film = icr::read_image(dir.path() / "out.png");
+  EXPECT_EQ(film.height, 20);
+  float brightest = 0;
+  for (const auto& p : film.pixels) brightest = std::max(brightest, p.x);
+  EXPECT_GT(brightest, 0.5f);
+}
+
 TEST(BadInputNotErrors, UnsupportedMtlTermsNameTheirMaterials) {
   TempDir dir;
   const std::string mtl =
-      "newmtl chrome\nKd 0.5 0.5 0.5\nKs 0.4 0.4 0.4\nmap_Ks a.png\n"
+      "newmtl chrome\nKd 0.5 0.5 0.5\nKs 0.4 0.4 0.4\nmap_Ks a.png\nPs 0.5\nPc 0.3\nmap_Pr r.png\n"
       "newmtl glass\nKd 0.1 0.1 0.1\nKs 0.4 0.4 0.4\nmap_Ks a.png\nnorm a.png\n"
       "newmtl l1\nKd 0.2 0.6 0.2\nmap_bump a.png\nnewmtl l2\nKd 0.2 0.6 0.2\nmap_bump a.png\n"
       "newmtl l3\nKd 0.2 0.6 0.2\nmap_bump a.png\nnewmtl l4\nKd 0.2 0.6 0.2\nmap_bump a.png\n";
@@ -569,8 +651,8 @@ TEST(BadInputNotErrors, UnsupportedMtlTermsNameTheirMaterials) {
   const auto result = run_cli_in_process("render " + d + "/scene.json -o " + d + "/out.png");
   ASSERT_EQ(result.exit_code, 0) << result.output;
   EXPECT_EQ(lines_starting(result.output, "icrender: note: unsupported"),
-            std::vector<std::string>{"icrender: note: unsupported MTL terms ignored: m.obj: map_Ks (materials 'chrome', "
-                                     "'glass'), map_bump (materials 'l1', 'l2', 'l3' and 1 more), norm (material 'glass')"})
+            std::vector<std::string>{"icrender: note: unsupported material terms ignored: m.obj: Pc (material 'chrome'), "
+                                     "Ps (material 'chrome'), map_Ks (materials 'chrome', 'glass'), map_Pr (material 'chrome'), map_bump (materials 'l1', 'l2', 'l3' and 1 more), norm (material 'glass')"})
       << result.output;
 }
 

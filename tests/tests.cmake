@@ -58,3 +58,5 @@ target_link_libraries(test_view_contract PRIVATE PkgConfig::HTTPLIB)
 add_test(NAME test_view_browser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/run.sh $<TARGET_FILE:icrender>
          ${PROJECT_SOURCE_DIR}/scenes/cornell.json ${CMAKE_CURRENT_BINARY_DIR}/view_browser.png)
 set_tests_properties(test_view_browser PROPERTIES LABELS "image;view;browser" TIMEOUT 90 SKIP_RETURN_CODE 77)
+icr_test(test_gltf LABELS image TIMEOUT 60)
+target_link_libraries(test_gltf PRIVATE icr_cli)

@@ -106,7 +106,8 @@ double input_value(const SettingSpec& spec, const SettingOption& option, const S
 }  // namespace
 
 void add_render_options(CLI::App& render, Options& o) {
-  render.add_option("scene", o.scene, "scene file (JSON)")->required();
+  render.add_option("scene", o.scene, "scene file (JSON), or a glTF file (.gltf, .glb) rendered alone")->required();
+  render.add_option("--camera", o.camera, "a glTF file's camera by name (default: its first)");
   render.add_option("-o,--output", o.output, "output image (.exr, .png or .hdr)")->required();
   render.add_option("--threads", o.threads, "TBB threads, may exceed the cores (default: every core; 1 with --cache tra)")->check(int_in(1, 4096));
   add_setting_options(render, o, 0, 100);
@@ -136,6 +137,11 @@ void add_render_options(CLI::App& render, Options& o) {
 void apply_overrides(const Options& o, SceneDesc& desc) {
   if (o.width) desc.camera.width = *o.width;
   if (o.height) desc.camera.height = *o.height;
+  // One side given: the camera's aspect ratio (a glTF camera's) sets the other.
+  if (desc.aspect > 0 && o.width && !o.height)
+    desc.camera.height = std::clamp(int(std::lround(*o.width / desc.aspect)), 1, 16384);
+  if (desc.aspect > 0 && o.height && !o.width)
+    desc.camera.width = std::clamp(int(std::lround(*o.height * desc.aspect)), 1, 16384);
   RenderSettings& r = desc.render;
   auto given = [&](const SettingSpec& spec) {
     for (const SettingOption& option : spec.options) {

@@ -29,6 +29,7 @@ struct SettingInput {
 
 struct Options {
   std::string scene, output, stats, cache = "wf";
+  std::string camera;  // --camera: a glTF file's camera by name
   std::vector<std::string> assets;
   std::optional<int> threads;  // unset: every core (render_command.cpp, thread_count)
   std::optional<int> width, height;

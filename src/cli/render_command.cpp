@@ -30,6 +30,7 @@
 #include "render/renderer.h"
 #include "render/stats.h"
 #include "scene/assets.h"
+#include "scene/gltf.h"
 #include "scene/texture_loads.h"
 
 namespace icr::cli {
@@ -68,7 +69,7 @@ void print_load_notes(const Scene& scene) {
   if (!scene.report.unsupported.empty()) {
     std::string terms;
     for (const auto& t : scene.report.unsupported) terms += (terms.empty() ? "" : "; ") + t;
-    std::cerr << "icrender: note: unsupported MTL terms ignored: " << terms << "\n";
+    std::cerr << "icrender: note: unsupported material terms ignored: " << terms << "\n";
   }
   if (scene.report.degenerate_skipped)
     std::cerr << "icrender: note: skipped " << scene.report.degenerate_skipped << " degenerate triangles\n";
@@ -207,7 +208,12 @@ int run_render(const Options& o, Cluster& cluster) {
   try {
     if (cluster.root()) check_output_files(o);  // only rank 0 writes
     variant = with_context("--cache:", [&] { return parse_cache_variant(o.cache); });
-    desc = load_scene_desc(o.scene, AssetPaths(o.assets));
+    if (is_gltf_file(o.scene)) {
+      desc = gltf_scene_desc(o.scene, o.camera);
+    } else {
+      if (!o.camera.empty()) fail("--camera " + o.camera + ": names a camera of a glTF file; " + o.scene + " is a scene file");
+      desc = load_scene_desc(o.scene, AssetPaths(o.assets));
+    }
     apply_overrides(o, desc);
     check_combinations(o, desc, variant);
     // Textures and the output image need the image module: load it while the meshes load (not

@@ -10,7 +10,7 @@
 namespace icr {
 
 Lights::Lights(const Scene& scene, const Accel& accel, const SunDesc& sun, Vec3 sky)
-    : scene_(scene), accel_(accel), groups_(scene), sun_(sun), sky_(sky) {
+    : scene_(scene), accel_(accel), groups_(scene), sun_(sun.enabled ? sun : scene.sun), sky_(sky) {
   if (sun_.enabled) {
     sun_frame_ = Frame(sun_.direction);
     sun_cos_max_ = std::cos(sun_.angular_radius_deg * kPi / 180.0f);
@@ -19,7 +19,7 @@ Lights::Lights(const Scene& scene, const Accel& accel, const SunDesc& sun, Vec3 
 }
 
 size_t Lights::light_count() const {
-  return groups_.groups().size() + (sun_.enabled ? 1 : 0) + (max_component(sky_) > 0 ? 1 : 0);
+  return groups_.groups().size() + scene_.point_lights.size() + (sun_.enabled ? 1 : 0) + (max_component(sky_) > 0 ? 1 : 0);
 }
 
 Vec3 Lights::emitted(uint32_t tri, Vec3 toward_viewer) const {
@@ -32,6 +32,7 @@ Vec3 Lights::irradiance(Vec3 p, Vec3 n, Vec3 ng, const LightSample& s, RayCounts
   Vec3 e(0);
   if (!groups_.empty()) e += area_irradiance(p, n, ng, s, counts);
   if (sun_.enabled) e += sun_irradiance(p, n, ng, s, counts);
+  if (!scene_.point_lights.empty()) e += point_irradiance(p, n, ng, counts);
   if (sky == Sky::sampled && max_component(sky_) > 0) e += sky_irradiance(p, n, ng, s, counts);
   return e;
 }
@@ -110,6 +111,28 @@ Vec3 Lights::sun_irradiance(Vec3 p, Vec3 n, Vec3 ng, const LightSample& s, RayCo
   if (cos_surface <= 0 || dot(ng, wi) <= 0) return Vec3(0);
   if (accel_.occluded(accel_.offset_origin(p, ng, wi), wi, 1e30f, RayKind::shadow, counts)) return Vec3(0);
   return sun_.radiance * (cos_surface * sun_solid_angle_);
+}
+
+Vec3 Lights::point_irradiance(Vec3 p, Vec3 n, Vec3 ng, RayCounts& counts) const {
+  Vec3 e(0);
+  for (const PointLight& light : scene_.point_lights) {
+    const Vec3 to_light = light.position - p;
+    const float dist2 = dot(to_light, to_light);
+    if (!(dist2 > 0)) continue;
+    const Vec3 wi = to_light / std::sqrt(dist2);
+    const float cos_surface = dot(n, wi);
+    if (cos_surface <= 0 || dot(ng, wi) <= 0) continue;
+    float falloff = 1;
+    if (light.cos_outer >= -1) {
+      const float cos_axis = -dot(wi, light.axis);
+      const float t = std::clamp((cos_axis - light.cos_outer) / std::max(1e-6f, light.cos_inner - light.cos_outer), 0.0f, 1.0f);
+      falloff = t * t;
+      if (falloff <= 0) continue;
+    }
+    if (accel_.segment_occluded(p, ng, light.position, RayKind::shadow, counts)) continue;
+    e += light.intensity * (cos_surface * falloff / dist2);
+  }
+  return e;
 }
 
 Vec3 Lights::sky_irradiance(Vec3 p, Vec3 n, Vec3 ng, const LightSample& s, RayCounts& counts) const {

@@ -7,7 +7,11 @@
  *   through it that must meet the group's front side. Other groups, and points within 1.05
  *   radii of a sphere, are sampled by area with a power-proportional choice of triangle and a
  *   shadow ray.
- * - Sun: a distant disc of given angular radius and radiance, sampled uniformly in its cone.
+ * - Sun: a distant disc of given angular radius and radiance, sampled uniformly in its cone: the
+ *   scene file's, else the one its glTF meshes bring (Scene::sun).
+ * - Point and spot lights (Scene::point_lights): delta lights, every one with a shadow ray per
+ *   sample, E = I cos / d^2, a spot's falloff t^2 with t rising linearly in cos from its outer
+ *   cone to its inner one (KHR_lights_punctual's). Paths after a specular event never meet them.
  * - Sky: constant radiance over the whole sphere of directions, cosine-sampled.
  * All estimators return irradiance E (RGB) at a point; outgoing diffuse radiance is kd/pi * E.
  *
@@ -35,7 +39,8 @@ struct LightSample {
 
 class Lights {
  public:
-  // The scene's emissive triangles, plus the scene file's sun and uniform sky radiance.
+  // The scene's emissive triangles and point lights, plus the scene file's sun (else the
+  // scene's) and uniform sky radiance.
   Lights(const Scene& scene, const Accel& accel, const SunDesc& sun, Vec3 sky);
 
   // Whether next-event estimation includes the sky. The sky is smooth, low-frequency light:
@@ -48,7 +53,9 @@ class Lights {
   // same side (for ray offsets).
   Vec3 irradiance(Vec3 p, Vec3 n, Vec3 ng, const LightSample& s, RayCounts& counts, Sky sky = Sky::sampled) const;
 
-  bool empty() const { return groups_.empty() && !sun_.enabled && sky_.x <= 0 && sky_.y <= 0 && sky_.z <= 0; }
+  bool empty() const {
+    return groups_.empty() && !sun_.enabled && scene_.point_lights.empty() && sky_.x <= 0 && sky_.y <= 0 && sky_.z <= 0;
+  }
   size_t emitter_triangles() const { return groups_.triangles().size(); }
   size_t light_count() const;  // emitter groups + sun + sky, for --stats
   const EmitterGroups& emitter_groups() const { return groups_; }
@@ -98,6 +105,7 @@ class Lights {
   Vec3 triangle_irradiance(const GroupChoice& choice, Vec3 p, Vec3 n, Vec3 ng, const LightSample& s,
                            RayCounts& counts) const;
   Vec3 sun_irradiance(Vec3 p, Vec3 n, Vec3 ng, const LightSample& s, RayCounts& counts) const;
+  Vec3 point_irradiance(Vec3 p, Vec3 n, Vec3 ng, RayCounts& counts) const;
   Vec3 sky_irradiance(Vec3 p, Vec3 n, Vec3 ng, const LightSample& s, RayCounts& counts) const;
   DirectionSample area_direction(Vec3 p, Vec3 n, Vec3 ng, const LightSample& s) const;
   // Whether group g is sampled through its bounding cone from p, and the cone's 1 - cos there.

@@ -4,7 +4,8 @@
  * coordinates, a missing material library or texture, and a mesh without faces are errors
  * (naming the file and, where known, the line); zero-area triangles are skipped and counted.
  * Materials: Kd, Ke, map_Kd, and by illum a Phong lobe, mirror or dielectric (Ks, Ns, Ni, Tf),
- * cut-outs (d, map_d); see scenes/README.md, "Materials".
+ * cut-outs (d, map_d); PBR terms (Pm, Pr) map as glTF's metallic-roughness (scene/pbr.h); see
+ * scenes/README.md, "Materials".
  */
 #include <algorithm>
 #include <charconv>
@@ -18,6 +19,7 @@
 #include <tiny_obj_loader.h>
 
 #include "core/error.h"
+#include "scene/pbr.h"
 #include "scene/scene.h"
 #include "scene/texture_loads.h"
 
@@ -46,6 +48,17 @@ void note_unsupported(const tinyobj::material_t& m, UnsupportedTerms& terms) {
   if (!m.normal_texname.empty()) note("norm");
   if (!m.emissive_texname.empty()) note("map_Ke");
   if (!m.ambient_texname.empty()) note("map_Ka");
+  if (!m.specular_highlight_texname.empty()) note("map_Ns");
+  if (!m.displacement_texname.empty()) note("disp");
+  if (!m.reflection_texname.empty()) note("refl");
+  if (!m.roughness_texname.empty()) note("map_Pr");
+  if (!m.metallic_texname.empty()) note("map_Pm");
+  if (!m.sheen_texname.empty()) note("map_Ps");
+  if (m.sheen > 0) note("Ps");
+  if (m.clearcoat_thickness > 0) note("Pc");
+  if (m.clearcoat_roughness > 0) note("Pcr");
+  if (m.anisotropy > 0) note("aniso");
+  if (m.anisotropy_rotation > 0) note("anisor");
 }
 
 // "m.obj: Ks (materials 'chrome', 'glass'), d (materials 'a', 'b', 'c' and 2 more)"; empty
@@ -148,6 +161,7 @@ std::string read_text(const std::filesystem::path& file, const std::string& what
 // where a dielectric's are Ni 1.5, Ks 1, Tf 1), per material name.
 struct WrittenTerms {
   bool ni = false, ks = false, tf = false;
+  bool ns = false, pr = false, pm = false;  // Pr or Pm: the PBR mapping (scene/pbr.h)
 };
 using MtlTermsWritten = std::map<std::string, WrittenTerms>;
 
@@ -167,7 +181,8 @@ void precheck_mtl(const std::filesystem::path& file, MtlTermsWritten& written) {
     }
     const bool triple = t[0] == "Kd" || t[0] == "Ke";
     const bool one_or_three = t[0] == "Ks" || t[0] == "Tf";
-    const bool single = t[0] == "Ns" || t[0] == "Ni" || t[0] == "d" || t[0] == "Tr" || t[0] == "illum";
+    const bool single = t[0] == "Ns" || t[0] == "Ni" || t[0] == "d" || t[0] == "Tr" || t[0] == "illum" || t[0] == "Pr" ||
+                        t[0] == "Pm";
     if (!triple && !one_or_three && !single) return;
     const std::string where = file.string() + ": line " + std::to_string(number) + ": " + std::string(t[0]);
     const std::string of = " (material '" + material + "')";
@@ -185,6 +200,9 @@ void precheck_mtl(const std::filesystem::path& file, MtlTermsWritten& written) {
     if (t[0] == "Ni") terms.ni = true;
     if (t[0] == "Ks") terms.ks = true;
     if (t[0] == "Tf") terms.tf = true;
+    if (t[0] == "Ns") terms.ns = true;
+    if (t[0] == "Pr") terms.pr = true;
+    if (t[0] == "Pm") terms.pm = true;
   });
 }
 
@@ -341,6 +359,17 @@ void set_scattering(Material& mat, const tinyobj::material_t& m, const WrittenTe
       .push_back("'" + m.name + "'");
 }
 
+// Pm and Pr as glTF's metallic and roughness, Kd (or map_Kd) as the base colour; without Pr, the
+// roughness of Ns (0.5 without either).
+void set_pbr(Material& mat, const tinyobj::material_t& m, const WrittenTerms& written) {
+  MetallicRoughness p;
+  p.base = vmax(Vec3(m.diffuse[0], m.diffuse[1], m.diffuse[2]), Vec3(0));
+  if (mat.kd_texture >= 0) p.base = Vec3(1);
+  p.metallic = written.pm ? m.metallic : 0.0f;
+  p.roughness = written.pr ? m.roughness : written.ns ? exponent_to_roughness(m.shininess) : 0.5f;
+  apply_metallic_roughness(mat, p);
+}
+
 // "m.obj: unknown illum, treated as 2 (material 'a' (illum 11))": one line per adjustment.
 void warn_adjustments(Scene& scene, const Adjustments& adjusted, const std::string& obj_name) {
   constexpr size_t kNamed = 3;
@@ -374,7 +403,9 @@ MaterialRange append_materials(Scene& scene, const MeshDesc& mesh, const std::ve
     mat.kd = vmin(mat.kd, Vec3(0.999f));  // energy conservation for the light transport
     mat.kd_texture = kd_texture(scene, texture_cache, mesh, m, obj, missing);
     const auto terms = written.find(m.name);
-    set_scattering(mat, m, terms == written.end() ? WrittenTerms() : terms->second, adjusted);
+    const WrittenTerms mtl_terms = terms == written.end() ? WrittenTerms() : terms->second;
+    set_scattering(mat, m, mtl_terms, adjusted);
+    if ((mtl_terms.pr || mtl_terms.pm) && mat.kind != SurfaceKind::dielectric) set_pbr(mat, m, mtl_terms);
     if (!std::isfinite(mat.ior) || !(mat.ior > 0))
       fail(obj + ": material '" + m.name + "': Ni must be a finite number > 0");  // precheck_mtl names the line
     mat.alpha_texture = alpha_texture(scene, texture_cache, mesh, m, obj, missing);

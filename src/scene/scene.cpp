@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/format.h"
 #include "core/hash.h"
+#include "scene/gltf.h"
 #include "scene/texture_loads.h"
 
 namespace icr {
@@ -74,16 +75,19 @@ std::vector<std::string> light_warnings(const SceneDesc& desc, const Scene& scen
                                     : "every mesh vertex lies in its plane: " + along) +
                        ")");
   }
-  if (desc.sun.enabled) {
+  const SunDesc& sun = desc.sun.enabled ? desc.sun : scene.sun;
+  if (desc.sun.enabled && scene.sun.enabled)
+    warnings.push_back("sun: the scene file's sun is used; the directional light of its glTF mesh is not");
+  if (sun.enabled) {
     const Vec3 up = normalize(desc.camera.up / max_component(vmax(desc.camera.up, -desc.camera.up)));
-    const float sine = dot(desc.sun.direction, up);
+    const float sine = dot(sun.direction, up);
     if (sine < -1e-6f) {
       const float degrees = std::asin(std::min(1.0f, -sine)) * 180.0f / kPi;
-      warnings.push_back("sun: below the horizon: its direction " + vec3_text(desc.sun.direction, 3) + " points " +
+      warnings.push_back("sun: below the horizon: its direction " + vec3_text(sun.direction, 3) + " points " +
                          number_text(degrees, 3) + " degrees below the plane normal to camera.up " +
                          vec3_text(desc.camera.up) +
                          ", so the sun shines from underneath the scene (direction points from the scene towards "
-                         "the sun; the opposite is " + vec3_text(-desc.sun.direction, 3) + ")");
+                         "the sun; the opposite is " + vec3_text(-sun.direction, 3) + ")");
     }
   }
   return warnings;
@@ -98,7 +102,7 @@ Vec3 Scene::albedo(size_t tri, float b1, float b2, Texture::Detail detail) const
   const float b0 = 1 - b1 - b2;
   const float u = b0 * uv[0] + b1 * uv[2] + b2 * uv[4];
   const float v = b0 * uv[1] + b1 * uv[3] + b2 * uv[5];
-  return vmin(textures[size_t(m.kd_texture)].bilinear(u, v, detail), m.kd_texture_limit);
+  return vmin(textures[size_t(m.kd_texture)].bilinear(u, v, detail) * m.kd_texture_scale, m.kd_texture_limit);
 }
 
 float Scene::alpha(size_t tri, float b1, float b2) const {
@@ -108,7 +112,9 @@ float Scene::alpha(size_t tri, float b1, float b2) const {
   const float b0 = 1 - b1 - b2;
   const float u = b0 * uv[0] + b1 * uv[2] + b2 * uv[4];
   const float v = b0 * uv[1] + b1 * uv[3] + b2 * uv[5];
-  return m.alpha * textures[size_t(m.alpha_texture)].bilinear(u, v).x;
+  const float coverage = m.alpha * textures[size_t(m.alpha_texture)].bilinear(u, v).x;
+  if (m.alpha_cutoff < 0) return coverage;
+  return coverage >= m.alpha_cutoff ? 1.0f : 0.0f;
 }
 
 bool Scene::has_cutouts() const {
@@ -131,7 +137,10 @@ Vec3 Scene::shading_normal(size_t tri, float b1, float b2) const {
 Scene load_scene(const SceneDesc& desc, TextureLoads& textures) {
   Scene scene;
   const auto start = Clock::now();
-  for (const auto& mesh : desc.meshes) append_obj(scene, mesh, textures.missing, textures);
+  for (const auto& mesh : desc.meshes) {
+    if (is_gltf_file(mesh.path)) append_gltf(scene, mesh, textures.missing, textures);
+    else append_obj(scene, mesh, textures.missing, textures);
+  }
   scene.report.times.meshes_s = seconds_since(start);
   const size_t mesh_vertices = scene.positions.size();
   for (size_t i = 0; i < desc.quad_lights.size(); ++i) append_quad_light(scene, desc.quad_lights[i], i);
@@ -156,6 +165,17 @@ uint64_t scene_fingerprint(const Scene& scene) {
     h = fnv1a(&m.ke, sizeof(Vec3), h);
     const float terms[] = {float(m.kind), m.ks.x, m.ks.y, m.ks.z, m.phong_exponent, m.ior,
                            m.tf.x, m.tf.y, m.tf.z, m.alpha, float(m.alpha_texture)};
+    h = fnv1a(terms, sizeof terms, h);
+    // Only where they differ from the defaults, so that OBJ scenes keep their fingerprints.
+    const Vec3 scale = m.kd_texture_scale;
+    if (scale.x != 1 || scale.y != 1 || scale.z != 1 || m.alpha_cutoff >= 0) {
+      const float more[] = {scale.x, scale.y, scale.z, m.alpha_cutoff};
+      h = fnv1a(more, sizeof more, h);
+    }
+  }
+  for (const PointLight& l : scene.point_lights) {
+    const float terms[] = {l.position.x, l.position.y, l.position.z, l.intensity.x, l.intensity.y, l.intensity.z,
+                           l.axis.x, l.axis.y, l.axis.z, l.cos_inner, l.cos_outer};
     h = fnv1a(terms, sizeof terms, h);
   }
   return h;

@@ -30,10 +30,21 @@ struct Material {
   float alpha = 1;              // d as the probability that a ray stops here (cut-outs)
   int alpha_texture = -1;       // map_d: index into Scene::textures (its value in .x), or -1
   Vec3 kd_texture_limit{0.999f, 0.999f, 0.999f};  // map_Kd is clamped to it: Kd + Ks stays below 1
+  Vec3 kd_texture_scale{1, 1, 1};  // map_Kd's colour is multiplied by it (glTF's baseColorFactor)
+  float alpha_cutoff = -1;       // >= 0: coverage at or above it is opaque, below it clear (glTF MASK)
   bool emissive() const { return ke.x > 0 || ke.y > 0 || ke.z > 0; }
   bool glossy() const { return kind == SurfaceKind::diffuse && max_component(ks) > 0; }
   bool specular() const { return kind != SurfaceKind::diffuse; }
   bool cutout() const { return alpha < 1 || alpha_texture >= 0; }
+};
+
+// A point or spot light (glTF's KHR_lights_punctual): a delta light, reached by shadow rays only.
+struct PointLight {
+  std::string name;
+  Vec3 position;
+  Vec3 intensity;                 // radiant intensity, W/sr per channel
+  Vec3 axis{0, 0, -1};            // unit, the way a spot light shines
+  float cos_inner = -2, cos_outer = -2;  // a spot's cone (full inside inner, none outside outer); -2: a point light
 };
 
 // Wall seconds of the load's phases: the meshes (OBJ and MTL parsing and their conversion;
@@ -71,6 +82,10 @@ struct Scene {
   Bounds bounds;
   LoadReport report;
   size_t mesh_material_count = 0;     // materials that came from MTL files (not added lights)
+  // Lights that came with the meshes (glTF): point and spot lights, and a directional light as a
+  // sun (used where the scene file has no sun of its own).
+  std::vector<PointLight> point_lights;
+  SunDesc sun;
 
   size_t triangle_count() const { return tri_material.size(); }
   Vec3 vertex(size_t tri, int corner) const { return positions[indices[3 * tri + size_t(corner)]]; }
@@ -104,6 +119,9 @@ class TextureLoads;
 // (scene.textures holds them once textures.finish() returns). A texture that names no file is
 // added to `missing` (its material keeps Kd) instead of stopping the load.
 void append_obj(Scene& scene, const MeshDesc& mesh, std::vector<MissingTexture>& missing, TextureLoads& textures);
+// Appends one glTF file (gltf.cpp): its default scene's meshes, materials, textures (decoding
+// in `textures`, as append_obj's) and lights.
+void append_gltf(Scene& scene, const MeshDesc& mesh, std::vector<MissingTexture>& missing, TextureLoads& textures);
 // Same, throwing InputError that names every missing texture of the OBJ.
 void append_obj(Scene& scene, const MeshDesc& mesh);
 // Throws InputError naming the missing textures, grouped by OBJ: "OBJ: 2 textures not found

@@ -63,6 +63,8 @@ struct SceneDesc {
   SunDesc sun;
   Vec3 sky{0, 0, 0};
   RenderSettings render;
+  // Width over height that --width or --height alone keeps (a glTF camera's aspectRatio); 0: none.
+  float aspect = 0;
 };
 
 class AssetPaths;

@@ -1,0 +1,58 @@
+/*
+ * pbr.cpp: see pbr.h.
+ */
+#include "scene/pbr.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace icr {
+namespace {
+constexpr float kDielectricF0 = 0.04f;   // normal-incidence reflectance of a non-metal (glTF's)
+constexpr float kMirrorRoughness = 0.05f;
+constexpr float kMaxExponent = 1e6f;
+}  // namespace
+
+float roughness_to_exponent(float roughness) {
+  const float r2 = roughness * roughness;
+  if (!(r2 > 0)) return kMaxExponent;
+  return std::clamp(0.5f / (r2 * r2) - 0.5f, 0.0f, kMaxExponent);
+}
+
+float exponent_to_roughness(float exponent) {
+  return std::clamp(std::pow(0.5f / (std::max(0.0f, exponent) + 0.5f), 0.25f), 0.0f, 1.0f);
+}
+
+void apply_metallic_roughness(Material& m, const MetallicRoughness& p) {
+  const Vec3 base = vmax(p.base, Vec3(0));
+  const float metallic = std::clamp(p.metallic, 0.0f, 1.0f);
+  const float transmission = std::clamp(p.transmission, 0.0f, 1.0f);
+  Vec3 diffuse = base * (1 - metallic);
+  if (transmission > 0) {
+    m.kind = SurfaceKind::dielectric;
+    m.ior = p.ior;
+    m.ks = Vec3(1);
+    m.tf = vmin(base * transmission, Vec3(0.999f));
+    m.phong_exponent = 0;
+    diffuse = diffuse * (1 - transmission);
+  } else {
+    const Vec3 specular = Vec3(kDielectricF0 * (1 - metallic)) + base * metallic;
+    const float exponent = roughness_to_exponent(std::clamp(p.roughness, 0.0f, 1.0f));
+    m.phong_exponent = 0;
+    if (exponent < 1) {
+      m.kind = SurfaceKind::diffuse;
+      m.ks = Vec3(0);
+      diffuse = base;
+    } else {
+      m.kind = p.roughness < kMirrorRoughness ? SurfaceKind::mirror : SurfaceKind::diffuse;
+      m.ks = vmin(specular, Vec3(0.999f));
+      if (m.kind == SurfaceKind::diffuse) m.phong_exponent = exponent;
+    }
+  }
+  const Vec3 other = m.kind == SurfaceKind::dielectric ? vmax(m.ks, m.tf) : m.ks;
+  m.kd_texture_limit = vmax(Vec3(0), Vec3(0.999f) - vmin(other, Vec3(0.999f)));
+  m.kd = vmin(diffuse, m.kd_texture_limit);
+  if (m.kd_texture >= 0) m.kd_texture_scale = diffuse;
+}
+
+}  // namespace icr

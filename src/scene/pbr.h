@@ -1,0 +1,34 @@
+/*
+ * pbr.h: the metallic-roughness model of glTF 2.0 (and of MTL's PBR terms Pm, Pr) mapped onto
+ * the material model (scene.h): a diffuse part, a normalized Phong lobe, a mirror or a smooth
+ * dielectric. Parameters: base colour B (linear), metallic m and roughness r in [0, 1],
+ * transmission t in [0, 1] and index of refraction.
+ * - t > 0: a smooth dielectric with transmission scale B t, Fresnel scale 1, diffuse B (1 - t)(1 - m).
+ * - Otherwise the specular colour is S = 0.04 (1 - m) + B m and the diffuse colour B (1 - m);
+ *   the lobe's exponent is N = 0.5 / r^4 - 0.5, the Phong width of a GGX lobe of alpha = r^2
+ *   (Blinn's exponent 2 / alpha^2 - 2, a quarter of it about the mirror direction).
+ *   N < 1 (r above 0.73): the lobe is as wide as the diffuse one and is folded into it, Kd = B;
+ *   r < 0.05 (N above 8e4): a mirror of reflectance S; else the Phong lobe S with exponent N.
+ * Kd + Ks stays below 1 in every channel (the diffuse part is scaled down).
+ */
+#pragma once
+#include "scene/scene.h"
+
+namespace icr {
+
+struct MetallicRoughness {
+  Vec3 base{1, 1, 1};
+  float metallic = 1, roughness = 1;
+  float transmission = 0, ior = 1.5f;
+};
+
+// The lobe exponent of roughness r (0 -> infinity).
+float roughness_to_exponent(float roughness);
+// The inverse, for an MTL that gives Ns but no Pr.
+float exponent_to_roughness(float exponent);
+
+// Sets kind, kd, ks, phong_exponent, ior, tf and, for a base colour texture (kd_texture set
+// before), kd_texture_scale and kd_texture_limit; `base` then scales the texture's colour.
+void apply_metallic_roughness(Material& m, const MetallicRoughness& p);
+
+}  // namespace icr
