@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -819,7 +820,8 @@ SceneDesc gltf_scene_desc(const fs::path& path, const std::string& camera_name) 
     if (size_t(node.camera) >= model.cameras.size())
       fail(file + ": " + node_name(model, index) + ": camera " + std::to_string(node.camera) + " does not exist");
     const std::string& own = model.cameras[size_t(node.camera)].name;
-    cameras.push_back({node.camera, own.empty() ? node.name : own, world});
+    const std::string name = !own.empty() ? own : !node.name.empty() ? node.name : "camera " + std::to_string(node.camera);
+    cameras.push_back({node.camera, name, world});
   });
   if (cameras.empty())
     fail(file + ": the default scene has no camera (add one, or name the file in a scene file's meshes with a camera of its own)");
