@@ -5,9 +5,11 @@
  *   emissive quad, a directional light) renders as its scene file twin.json does (direct light:
  *   RMSE at most 0.01 at 96x64, the cut-out's texel edges being a threshold in glTF and a
  *   probability in MTL); its .glb (embedded buffer and images) loads to the same scene.
- * - Node transforms (translation, rotation, scale under a parent) put the vertices where the
- *   OBJ has them; KHR_lights_punctual's units convert at 683 lm/W; the camera's aspect ratio
- *   sets the side --width or --height leaves out.
+ * - Node transforms (translation, rotation, scale under a parent; a matrix) put the vertices and
+ *   lights where they belong; a scene file may name the glTF in its meshes (its transform on top,
+ *   the glTF's sun along); KHR_lights_punctual's units convert at 683 lm/W, a spot's falloff
+ *   follows the specification; the camera's aspect ratio sets the side --width or --height
+ *   leaves out, and --camera names a camera.
  * - An MTL `Pm 1 Pr 0.1` material loads as a tinted glossy lobe and renders as a metal: its
  *   reflection of a light is a bright tinted highlight on an otherwise dark floor (a diffuse
  *   floor would be lit evenly).
@@ -209,6 +211,33 @@ TEST(GltfLights, SpotLightFallsOffBetweenItsCones) {
   const float x = 2 * std::tan(0.3f), c = std::cos(0.3f);         // half-way in angle
   const float t = (c - std::cos(0.4f)) / (std::cos(0.2f) - std::cos(0.4f));
   EXPECT_NEAR(at(x), t * t * c * c * c / 4.0f, 1e-4f);            // cos / d^2 with d = 2 / cos
+}
+
+TEST(GltfTwin, ASceneFileNamesItInMeshes) {
+  test::TempDir dir;
+  const auto file = dir.write("scene.json", R"({"camera": {"eye": [0, 1, 4], "look_at": [0, 0, 0], "fov": 40},
+    "meshes": [{"file": ")" + data("twin.gltf").string() + R"(", "transform": {"translate": [0, 1, 0]}}]})");
+  const Scene from_file = load_scene(test::load_desc(file));
+  const Scene alone = load_scene(gltf_scene_desc(data("twin.gltf"), ""));
+  ASSERT_EQ(from_file.triangle_count(), alone.triangle_count());
+  EXPECT_NEAR(from_file.bounds.lo.y, alone.bounds.lo.y + 1, 1e-5f) << "the scene file's transform applies on top";
+  EXPECT_TRUE(from_file.sun.enabled) << "the glTF's directional light comes along";
+}
+
+TEST(GltfLights, MatrixNodesPlaceTheirChildren) {
+  test::TempDir dir;
+  SceneDesc desc;
+  MeshDesc mesh;
+  // A parent node given as a matrix (scale 2, then translate by (1, 3, 0)) holds the light at (0, 1, 0).
+  mesh.path = floor_gltf(dir, R"({"type": "point", "intensity": 1})",
+                         R"({"matrix": [2,0,0,0, 0,2,0,0, 0,0,2,0, 1,3,0,1], "children": [2]},
+                            {"translation": [0, 1, 0], "extensions": {"KHR_lights_punctual": {"light": 0}}})");
+  desc.meshes.push_back(mesh);
+  const Scene scene = load_scene(desc);
+  ASSERT_EQ(scene.point_lights.size(), 1u);
+  EXPECT_FLOAT_EQ(scene.point_lights[0].position.x, 1.0f);
+  EXPECT_FLOAT_EQ(scene.point_lights[0].position.y, 5.0f);
+  EXPECT_FLOAT_EQ(scene.point_lights[0].intensity.x, 1.0f / 683.0f);
 }
 
 // ---- MTL's PBR terms ----
