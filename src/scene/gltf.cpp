@@ -33,7 +33,8 @@ constexpr float kLumensPerWatt = 683.0f;  // KHR_lights_punctual's photometric u
 
 // The extensions whose meaning the reader carries over (the rest are named where used).
 const std::set<std::string> kSupportedExtensions = {"KHR_lights_punctual", "KHR_materials_transmission",
-                                                    "KHR_materials_ior", "KHR_materials_emissive_strength"};
+                                                    "KHR_materials_ior", "KHR_materials_emissive_strength",
+                                                    "KHR_materials_specular"};
 
 // ---- transforms ------------------------------------------------------------------------
 
@@ -443,6 +444,16 @@ class Materials {
         if (value.IsObject() && value.Has("transmissionTexture")) note("transmissionTexture", quoted);
       } else if (name == "KHR_materials_ior") {
         p.ior = float(number(value, "ior", 1.5));
+      } else if (name == "KHR_materials_specular") {
+        const float f = float(number(value, "specularFactor", 1));
+        p.specular = Vec3(f);
+        if (value.IsObject() && value.Has("specularColorFactor") && value.Get("specularColorFactor").ArrayLen() == 3) {
+          const tg::Value& c = value.Get("specularColorFactor");
+          for (int i = 0; i < 3; ++i) p.specular[i] = f * float(c.Get(i).IsNumber() ? c.Get(i).GetNumberAsDouble() : 1);
+        }
+        if (!is_finite(p.specular)) fail(file_ + ": material " + quoted + ": KHR_materials_specular is not finite");
+        if (value.IsObject() && (value.Has("specularTexture") || value.Has("specularColorTexture")))
+          note("specularTexture", quoted);
       } else if (name == "KHR_materials_emissive_strength") {
         strength = float(number(value, "emissiveStrength", 1));
       } else {

@@ -8,7 +8,6 @@
 
 namespace icr {
 namespace {
-constexpr float kDielectricF0 = 0.04f;   // normal-incidence reflectance of a non-metal (glTF's)
 constexpr float kMirrorRoughness = 0.05f;
 constexpr float kMaxExponent = 1e6f;
 }  // namespace
@@ -36,10 +35,12 @@ void apply_metallic_roughness(Material& m, const MetallicRoughness& p) {
     m.phong_exponent = 0;
     diffuse = diffuse * (1 - transmission);
   } else {
-    const Vec3 specular = Vec3(kDielectricF0 * (1 - metallic)) + base * metallic;
+    // A non-metal's normal-incidence reflectance, ((ior - 1) / (ior + 1))^2: 0.04 at glTF's default 1.5.
+    const float f0 = (p.ior - 1) / (p.ior + 1);
+    const Vec3 specular = vmax(p.specular, Vec3(0)) * (f0 * f0 * (1 - metallic)) + base * metallic;
     const float exponent = roughness_to_exponent(std::clamp(p.roughness, 0.0f, 1.0f));
     m.phong_exponent = 0;
-    if (exponent < 1) {
+    if (exponent < 1 || max_component(specular) <= 0) {
       m.kind = SurfaceKind::diffuse;
       m.ks = Vec3(0);
       diffuse = base;

@@ -4,7 +4,9 @@
  * dielectric. Parameters: base colour B (linear), metallic m and roughness r in [0, 1],
  * transmission t in [0, 1] and index of refraction.
  * - t > 0: a smooth dielectric with transmission scale B t, Fresnel scale 1, diffuse B (1 - t)(1 - m).
- * - Otherwise the specular colour is S = 0.04 (1 - m) + B m and the diffuse colour B (1 - m);
+ * - Otherwise the specular colour is S = F0 s (1 - m) + B m and the diffuse colour B (1 - m),
+ *   F0 = ((ior - 1) / (ior + 1))^2 (0.04 at 1.5) and s KHR_materials_specular's colour times
+ *   factor (1 without it);
  *   the lobe's exponent is N = 0.5 / r^4 - 0.5, the Phong width of a GGX lobe of alpha = r^2
  *   (Blinn's exponent 2 / alpha^2 - 2, a quarter of it about the mirror direction).
  *   N < 1 (r above 0.73): the lobe is as wide as the diffuse one and is folded into it, Kd = B;
@@ -20,6 +22,7 @@ struct MetallicRoughness {
   Vec3 base{1, 1, 1};
   float metallic = 1, roughness = 1;
   float transmission = 0, ior = 1.5f;
+  Vec3 specular{1, 1, 1};  // KHR_materials_specular: specularFactor x specularColorFactor, scales 0.04
 };
 
 // The lobe exponent of roughness r (0 -> infinity).
