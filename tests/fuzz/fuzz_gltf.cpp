@@ -15,6 +15,7 @@
 #include "core/error.h"
 #include "scene/gltf.h"
 #include "scene/scene.h"
+#include "scene/texture_loads.h"
 
 namespace {
 
@@ -49,9 +50,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   icr::Scene scene;
   icr::MeshDesc mesh;
   mesh.path = file;
-  std::vector<icr::MissingTexture> missing;
   try {
-    icr::append_gltf(scene, mesh, missing);
+    icr::TextureLoads textures;
+    icr::append_gltf(scene, mesh, textures.missing, textures);
+    textures.finish(scene);
   } catch (const icr::InputError&) {
   }
   return 0;
