@@ -5,14 +5,11 @@
  *   emissive quad, a directional light) renders as its scene file twin.json does (direct light:
  *   RMSE at most 0.01 at 96x64, the cut-out's texel edges being a threshold in glTF and a
  *   probability in MTL); its .glb (embedded buffer and images) loads to the same scene.
- * - Node transforms (translation, rotation, scale under a parent; a matrix) put the vertices and
- *   lights where they belong; a scene file may name the glTF in its meshes (its transform on top,
- *   the glTF's sun along); KHR_lights_punctual's units convert at 683 lm/W, a spot's falloff
- *   follows the specification; the camera's aspect ratio sets the side --width or --height
- *   leaves out, and --camera names a camera.
- * - An MTL `Pm 1 Pr 0.1` material loads as a tinted glossy lobe and renders as a metal: its
- *   reflection of a light is a bright tinted highlight on an otherwise dark floor (a diffuse
- *   floor would be lit evenly).
+ * - Node transforms (translation, rotation, scale under a parent) put the vertices where they
+ *   belong; a scene file may name the glTF in its meshes (its transform on top, the glTF's sun
+ *   along); the camera's aspect ratio sets the side --width or --height leaves out, and
+ *   --camera names a camera.
+ * Lights and PBR materials: test_gltf_lights.cpp.
  */
 #include <gtest/gtest.h>
 
@@ -148,71 +145,6 @@ TEST(GltfCli, RendersDirectlyWithTheCamerasAspectRatio) {
   EXPECT_NE(refused.output.find("its cameras: 'camera'"), std::string::npos) << refused.output;
 }
 
-// A floor quad and, from `extra`, the rest of a glTF: lights, nodes. Written into `dir`.
-std::filesystem::path floor_gltf(const test::TempDir& dir, const std::string& lights, const std::string& light_nodes) {
-  const float positions[] = {-5, 0, -5, -5, 0, 5, 5, 0, 5, 5, 0, -5};
-  const uint16_t indices[] = {0, 1, 2, 0, 2, 3};
-  std::string bin(reinterpret_cast<const char*>(positions), sizeof positions);
-  bin.append(reinterpret_cast<const char*>(indices), sizeof indices);
-  dir.write("floor.bin", bin);
-  const std::string json = R"({"asset": {"version": "2.0"}, "scene": 0,
-    "scenes": [{"nodes": [0)" + std::string(light_nodes.empty() ? "" : ", 1") + R"(]}],
-    "nodes": [{"mesh": 0})" + (light_nodes.empty() ? "" : ", " + light_nodes) + R"(],
-    "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
-    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3"},
-                  {"bufferView": 1, "componentType": 5123, "count": 6, "type": "SCALAR"}],
-    "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48}, {"buffer": 0, "byteOffset": 48, "byteLength": 12}],
-    "buffers": [{"uri": "floor.bin", "byteLength": 60}],
-    "extensionsUsed": ["KHR_lights_punctual"],
-    "extensions": {"KHR_lights_punctual": {"lights": [)" + lights + "]}}}";
-  return dir.write("floor.gltf", json);
-}
-
-TEST(GltfLights, PointLightCandelaBecomeWattsPerSteradianAt683) {
-  test::TempDir dir;
-  SceneDesc desc;
-  MeshDesc mesh;
-  mesh.path = floor_gltf(dir, R"({"type": "point", "color": [1, 0.5, 0.25], "intensity": 683})",
-                         R"({"translation": [0, 2, 0], "extensions": {"KHR_lights_punctual": {"light": 0}}})");
-  desc.meshes.push_back(mesh);
-  const Scene scene = load_scene(desc);
-  ASSERT_EQ(scene.point_lights.size(), 1u);
-  EXPECT_FLOAT_EQ(scene.point_lights[0].intensity.x, 1.0f);
-  EXPECT_FLOAT_EQ(scene.point_lights[0].intensity.y, 0.5f);
-  EXPECT_FLOAT_EQ(scene.point_lights[0].position.y, 2.0f);
-  const Accel accel(scene);
-  const Lights lights(scene, accel, desc.sun, desc.sky);
-  RayCounts counts;
-  // At (1.5, 0, 0): d^2 = 6.25, cos = 2 / 2.5.
-  const Vec3 e = lights.irradiance({1.5f, 0, 0}, {0, 1, 0}, {0, 1, 0}, {0.5f, 0.5f, 0.5f}, counts);
-  EXPECT_NEAR(e.x, 1.0f * 0.8f / 6.25f, 1e-5f);
-  EXPECT_NEAR(e.z, 0.25f * 0.8f / 6.25f, 1e-5f);
-  // From below the floor the light is shadowed.
-  const Vec3 below = lights.irradiance({1.5f, -1, 0}, {0, 1, 0}, {0, 1, 0}, {0.5f, 0.5f, 0.5f}, counts);
-  EXPECT_EQ(max_component(below), 0.0f);
-}
-
-TEST(GltfLights, SpotLightFallsOffBetweenItsCones) {
-  test::TempDir dir;
-  SceneDesc desc;
-  MeshDesc mesh;
-  // Pointing down (the node turns -z onto -y), inner cone 0.2 rad, outer 0.4.
-  mesh.path = floor_gltf(dir, R"({"type": "spot", "intensity": 683, "spot": {"innerConeAngle": 0.2, "outerConeAngle": 0.4}})",
-                         R"({"translation": [0, 2, 0], "rotation": [-0.7071068, 0, 0, 0.7071068],
-                             "extensions": {"KHR_lights_punctual": {"light": 0}}})");
-  desc.meshes.push_back(mesh);
-  const Scene scene = load_scene(desc);
-  const Accel accel(scene);
-  const Lights lights(scene, accel, desc.sun, desc.sky);
-  RayCounts counts;
-  auto at = [&](float x) { return lights.irradiance({x, 0, 0}, {0, 1, 0}, {0, 1, 0}, {0.5f, 0.5f, 0.5f}, counts).x; };
-  EXPECT_NEAR(at(0), 1.0f / 4.0f, 1e-5f);                        // on the axis: full
-  EXPECT_EQ(at(2 * std::tan(0.5f)), 0.0f);                        // outside the outer cone
-  const float x = 2 * std::tan(0.3f), c = std::cos(0.3f);         // half-way in angle
-  const float t = (c - std::cos(0.4f)) / (std::cos(0.2f) - std::cos(0.4f));
-  EXPECT_NEAR(at(x), t * t * c * c * c / 4.0f, 1e-4f);            // cos / d^2 with d = 2 / cos
-}
-
 TEST(GltfTwin, ASceneFileNamesItInMeshes) {
   test::TempDir dir;
   const auto file = dir.write("scene.json", R"({"camera": {"eye": [0, 1, 4], "look_at": [0, 0, 0], "fov": 40},
@@ -222,72 +154,6 @@ TEST(GltfTwin, ASceneFileNamesItInMeshes) {
   ASSERT_EQ(from_file.triangle_count(), alone.triangle_count());
   EXPECT_NEAR(from_file.bounds.lo.y, alone.bounds.lo.y + 1, 1e-5f) << "the scene file's transform applies on top";
   EXPECT_TRUE(from_file.sun.enabled) << "the glTF's directional light comes along";
-}
-
-TEST(GltfLights, MatrixNodesPlaceTheirChildren) {
-  test::TempDir dir;
-  SceneDesc desc;
-  MeshDesc mesh;
-  // A parent node given as a matrix (scale 2, then translate by (1, 3, 0)) holds the light at (0, 1, 0).
-  mesh.path = floor_gltf(dir, R"({"type": "point", "intensity": 1})",
-                         R"({"matrix": [2,0,0,0, 0,2,0,0, 0,0,2,0, 1,3,0,1], "children": [2]},
-                            {"translation": [0, 1, 0], "extensions": {"KHR_lights_punctual": {"light": 0}}})");
-  desc.meshes.push_back(mesh);
-  const Scene scene = load_scene(desc);
-  ASSERT_EQ(scene.point_lights.size(), 1u);
-  EXPECT_FLOAT_EQ(scene.point_lights[0].position.x, 1.0f);
-  EXPECT_FLOAT_EQ(scene.point_lights[0].position.y, 5.0f);
-  EXPECT_FLOAT_EQ(scene.point_lights[0].intensity.x, 1.0f / 683.0f);
-}
-
-// ---- MTL's PBR terms ----
-
-const std::string kMetalMtl = "newmtl metal\nKd 0.9 0.6 0.2\nPm 1\nPr 0.1\n";
-
-TEST(MtlPbr, MetalLoadsAsATintedGlossyLobe) {
-  test::TempDir dir;
-  dir.write("m.mtl", kMetalMtl);
-  SceneDesc desc;
-  MeshDesc mesh;
-  mesh.path = dir.write("m.obj", "mtllib m.mtl\nusemtl metal\nv -1 0 -1\nv 1 0 -1\nv 1 0 1\nv -1 0 1\nf 1 4 3\nf 1 3 2\n");
-  desc.meshes.push_back(mesh);
-  const Scene scene = load_scene(desc);
-  const Material& m = scene.materials[scene.tri_material[0]];
-  EXPECT_EQ(m.kind, SurfaceKind::diffuse);
-  EXPECT_TRUE(m.glossy());
-  EXPECT_NEAR(m.ks.x, 0.9f, 1e-5f);
-  EXPECT_NEAR(m.ks.z, 0.2f, 1e-5f);
-  EXPECT_EQ(max_component(m.kd), 0.0f) << "a metal has no diffuse part";
-  EXPECT_NEAR(m.phong_exponent, roughness_to_exponent(0.1f), 1e-3f);
-  EXPECT_GT(m.phong_exponent, 1000.0f);
-}
-
-TEST(MtlPbr, MetalRendersAsATintedGlossyHighlight) {
-  test::TempDir dir;
-  dir.write("m.mtl", kMetalMtl);
-  dir.write("m.obj", "mtllib m.mtl\nusemtl metal\nv -4 0 -6\nv 4 0 -6\nv 4 0 3\nv -4 0 3\nf 1 4 3\nf 1 3 2\n");
-  // The light hangs above the floor out of the camera's view; its mirror image lies in it.
-  const auto scene_file = dir.write("scene.json", R"({
-    "camera": {"eye": [0, 1, 2], "look_at": [0, 0, -1], "fov": 50, "width": 48, "height": 32},
-    "meshes": [{"file": "m.obj"}],
-    "quad_lights": [{"corner": [-0.4, 2, -2.4], "edge_u": [0.8, 0, 0], "edge_v": [0, 0, 0.8], "radiance": [10, 10, 10]}],
-    "render": {"gi": "none", "spp": 16, "noise_threshold": 0}})");
-  const Film film = test::render_desc(test::load_desc(scene_file), CacheVariant::wf, 2).film;
-  std::vector<float> lum;
-  size_t brightest = 0;
-  for (size_t i = 0; i < film.pixels.size(); ++i) {
-    lum.push_back(luminance(film.pixels[i]));
-    if (lum.back() > lum[brightest]) brightest = i;
-  }
-  std::vector<float> sorted = lum;
-  std::nth_element(sorted.begin(), sorted.begin() + long(sorted.size() / 2), sorted.end());
-  const float median = sorted[sorted.size() / 2];
-  const Vec3 peak = film.pixels[brightest];
-  EXPECT_GT(lum[brightest], 1.0f) << "the light's reflection";
-  EXPECT_GT(lum[brightest], 20 * median) << "a diffuse floor would be lit evenly";
-  EXPECT_GT(peak.x, 3 * peak.z) << "the reflection takes the metal's colour";
-  const size_t row = brightest / size_t(film.width);
-  EXPECT_GT(row, size_t(film.height) / 2) << "the highlight lies on the floor, below the horizon";
 }
 
 }  // namespace
