@@ -60,4 +60,4 @@ add_test(NAME test_view_browser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/run.
 set_tests_properties(test_view_browser PROPERTIES LABELS "image;view;browser" TIMEOUT 90 SKIP_RETURN_CODE 77)
 icr_test(test_gltf LABELS image TIMEOUT 60)
 target_link_libraries(test_gltf PRIVATE icr_cli)
-icr_test(test_gltf_lights LABELS unit image TIMEOUT 60)
+icr_test(test_gltf_lights LABELS image TIMEOUT 60)
