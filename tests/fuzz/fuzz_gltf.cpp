@@ -4,8 +4,6 @@
  * starts with "glTF" is written as fuzz.glb; any other is split at its first NUL byte into a
  * .gltf (whose buffer "fuzz.bin" is the rest) and loaded, camera first, then the scene.
  */
-#include <unistd.h>
-
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -13,26 +11,14 @@
 #include <string>
 
 #include "core/error.h"
+#include "fuzz_support.h"
 #include "scene/gltf.h"
 #include "scene/scene.h"
 #include "scene/texture_loads.h"
 
-namespace {
-
-std::filesystem::path work_dir() {
-  static const std::filesystem::path dir = [] {
-    auto d = std::filesystem::temp_directory_path() / ("icrender-fuzz-gltf-" + std::to_string(getpid()));
-    std::filesystem::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
-
-}  // namespace
-
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string input(reinterpret_cast<const char*>(data), size);
-  const auto dir = work_dir();
+  const auto dir = icr::fuzz::work_dir("gltf");
   std::filesystem::path file;
   if (input.rfind("glTF", 0) == 0) {
     file = dir / "fuzz.glb";
