@@ -2,6 +2,8 @@
  * test_gltf_lights.cpp: glTF's punctual lights and the metallic-roughness mapping.
  * - KHR_lights_punctual's candela become W/sr at 683 lm/W; a spot's falloff follows the
  *   specification; a node given as a matrix places its children.
+ * - A glossy metal floor under a point light reflects it by its lobe evaluated at the light's
+ *   direction, the analytic value, through the camera path (--gi none and --gi path).
  * - An MTL `Pm 1 Pr 0.1` material loads as a tinted glossy lobe and renders as a metal: its
  *   reflection of a light is a bright tinted highlight on an otherwise dark floor (a diffuse
  *   floor would be lit evenly).
@@ -12,6 +14,8 @@
 #include <cmath>
 
 #include "accel/accel.h"
+#include "gi/camera_path.h"
+#include "scene/camera.h"
 #include "light/lights.h"
 #include "render_support.h"
 #include "scene/gltf.h"
@@ -21,8 +25,10 @@
 namespace icr {
 namespace {
 
-// A floor quad and, from `extra`, the rest of a glTF: lights, nodes. Written into `dir`.
-std::filesystem::path floor_gltf(const test::TempDir& dir, const std::string& lights, const std::string& light_nodes) {
+// A floor quad and, from `extra`, the rest of a glTF: lights, nodes and the floor's material
+// (none: the default one). Written into `dir`.
+std::filesystem::path floor_gltf(const test::TempDir& dir, const std::string& lights, const std::string& light_nodes,
+                                 const std::string& material = "") {
   const float positions[] = {-5, 0, -5, -5, 0, 5, 5, 0, 5, 5, 0, -5};
   const uint16_t indices[] = {0, 1, 2, 0, 2, 3};
   std::string bin(reinterpret_cast<const char*>(positions), sizeof positions);
@@ -31,7 +37,9 @@ std::filesystem::path floor_gltf(const test::TempDir& dir, const std::string& li
   const std::string json = R"({"asset": {"version": "2.0"}, "scene": 0,
     "scenes": [{"nodes": [0)" + std::string(light_nodes.empty() ? "" : ", 1") + R"(]}],
     "nodes": [{"mesh": 0})" + (light_nodes.empty() ? "" : ", " + light_nodes) + R"(],
-    "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1)" +
+                           (material.empty() ? "" : ", \"material\": 0") + R"(}]}],)" +
+                           (material.empty() ? "" : "\"materials\": [" + material + "],") + R"(
     "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3"},
                   {"bufferView": 1, "componentType": 5123, "count": 6, "type": "SCALAR"}],
     "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48}, {"buffer": 0, "byteOffset": 48, "byteLength": 12}],
@@ -100,6 +108,51 @@ TEST(GltfLights, MatrixNodesPlaceTheirChildren) {
   EXPECT_FLOAT_EQ(scene.point_lights[0].position.x, 1.0f);
   EXPECT_FLOAT_EQ(scene.point_lights[0].position.y, 5.0f);
   EXPECT_FLOAT_EQ(scene.point_lights[0].intensity.x, 1.0f / 683.0f);
+}
+
+// A glossy metal floor (base colour 0.8, 0.6, 0.4, roughness 0.4: a Phong lobe of exponent
+// 0.5 / 0.4^4 - 0.5 = 19.03, no diffuse part) under a point light of 1 W/sr at (0, 2, 0),
+// seen along rays that meet the floor at x: the radiance is the lobe at the light's direction,
+// ks (N + 2) / (2 pi) cos^N(alpha) I cos(theta_i) / d^2, to float precision, for the camera path
+// of --gi none and --gi path alike (no MIS: a lobe's ray never meets a delta light).
+TEST(GltfLights, GlossyVertexSeesAPointLightThroughItsLobe) {
+  test::TempDir dir;
+  SceneDesc desc;
+  MeshDesc mesh;
+  mesh.path = floor_gltf(dir, R"({"type": "point", "intensity": 683})",
+                         R"({"translation": [0, 2, 0], "extensions": {"KHR_lights_punctual": {"light": 0}}})",
+                         R"({"pbrMetallicRoughness": {"baseColorFactor": [0.8, 0.6, 0.4, 1], "metallicFactor": 1,
+                             "roughnessFactor": 0.4}})");
+  desc.meshes.push_back(mesh);
+  const Scene scene = load_scene(desc);
+  const Material& m = scene.materials[scene.tri_material[0]];
+  ASSERT_TRUE(m.glossy());
+  ASSERT_EQ(max_component(m.kd), 0.0f);
+  const float n = m.phong_exponent;
+  EXPECT_NEAR(n, 0.5f / std::pow(0.4f, 4.0f) - 0.5f, 1e-3f);
+  const Accel accel(scene);
+  const Lights lights(scene, accel, desc.sun, desc.sky);
+  const Camera camera(desc.camera);
+  for (const GiMode gi : {GiMode::none, GiMode::path}) {
+    RenderSettings settings;
+    settings.gi = gi;
+    const ShadingContext ctx{scene, accel, lights, camera, settings};
+    const Vec3 eye(-3, 1.5f, 0.5f);
+    for (const float x : {-1.71f, -1.2f, -0.8f}) {  // at the light's mirror image (x = -1.71) and off it
+      const Vec3 hit(x, 0, 0.29f);
+      const Vec3 dir = normalize(hit - eye);
+      RayCounts counts;
+      const auto none = [](const SurfacePoint&, float) { return Vec3(0); };
+      const Vec3 got = camera_path_radiance(ctx, eye, dir, none, 7, counts);
+      const Vec3 wo = -dir, to_light = Vec3(0, 2, 0) - hit, wi = normalize(to_light);
+      const Vec3 mirror = Vec3(-wo.x, wo.y, -wo.z);
+      const float f = (n + 2) / (2 * kPi) * std::pow(std::max(0.0f, dot(mirror, wi)), n);
+      const float expected = f * wi.y / dot(to_light, to_light);
+      EXPECT_NEAR(got.x, 0.8f * expected, 1e-4f * expected + 1e-7f) << "x = " << x;
+      EXPECT_NEAR(got.z, 0.4f * expected, 1e-4f * expected + 1e-7f) << "x = " << x;
+      EXPECT_GT(expected, 1e-3f);
+    }
+  }
 }
 
 // ---- MTL's PBR terms ----

@@ -9,7 +9,8 @@
  * hit. At a glossy vertex the lobe's direct light comes from two strategies weighed by the
  * power heuristic (Veach 1997): one light sample per emitter kind (area, sun, sky: lights.h)
  * through the lobe, and the lobe's own ray, whose emitter, sun or sky takes the complementary
- * weight. Emission is counted in full where the ray arrives from the camera or a mirror or
+ * weight; point and spot lights (delta lights, which no ray meets) through the lobe at their
+ * directions, unweighted. Emission is counted in full where the ray arrives from the camera or a mirror or
  * dielectric (delta events, which no light sample finds light through; diffuse vertices count
  * light through direct lighting); a ray that escapes sees the sky, and after a specular or
  * glossy event the sun's disc as well.

@@ -113,9 +113,15 @@ Vec3 Lights::sun_irradiance(Vec3 p, Vec3 n, Vec3 ng, const LightSample& s, RayCo
   return sun_.radiance * (cos_surface * sun_solid_angle_);
 }
 
-Vec3 Lights::point_irradiance(Vec3 p, Vec3 n, Vec3 ng, RayCounts& counts) const {
+namespace {
+
+// The sum over point and spot lights of weight(wi) I falloff cos / d^2 at p, with one shadow
+// ray per light that `weight` does not zero (a lobe pointing away casts none).
+template <class Weight>
+Vec3 point_sum(const std::vector<PointLight>& point_lights, const Accel& accel, Vec3 p, Vec3 n, Vec3 ng,
+               RayCounts& counts, const Weight& weight) {
   Vec3 e(0);
-  for (const PointLight& light : scene_.point_lights) {
+  for (const PointLight& light : point_lights) {
     const Vec3 to_light = light.position - p;
     const float dist2 = dot(to_light, to_light);
     if (!(dist2 > 0)) continue;
@@ -129,10 +135,23 @@ Vec3 Lights::point_irradiance(Vec3 p, Vec3 n, Vec3 ng, RayCounts& counts) const 
       falloff = t * t;
       if (falloff <= 0) continue;
     }
-    if (accel_.segment_occluded(p, ng, light.position, RayKind::shadow, counts)) continue;
-    e += light.intensity * (cos_surface * falloff / dist2);
+    const Vec3 w = weight(wi);
+    if (max_component(w) <= 0) continue;
+    if (accel.segment_occluded(p, ng, light.position, RayKind::shadow, counts)) continue;
+    e += w * light.intensity * (cos_surface * falloff / dist2);
   }
   return e;
+}
+
+}  // namespace
+
+Vec3 Lights::point_irradiance(Vec3 p, Vec3 n, Vec3 ng, RayCounts& counts) const {
+  return point_sum(scene_.point_lights, accel_, p, n, ng, counts, [](Vec3) { return Vec3(1); });
+}
+
+Vec3 Lights::point_reflected(const PhongLobe& lobe, Vec3 wo, Vec3 p, Vec3 n, Vec3 ng, RayCounts& counts) const {
+  if (scene_.point_lights.empty()) return Vec3(0);
+  return point_sum(scene_.point_lights, accel_, p, n, ng, counts, [&](Vec3 wi) { return lobe.eval(n, wo, wi); });
 }
 
 Vec3 Lights::sky_irradiance(Vec3 p, Vec3 n, Vec3 ng, const LightSample& s, RayCounts& counts) const {

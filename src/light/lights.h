@@ -11,7 +11,9 @@
  *   scene file's, else the one its glTF meshes bring (Scene::sun).
  * - Point and spot lights (Scene::point_lights): delta lights, every one with a shadow ray per
  *   sample, E = I cos / d^2, a spot's falloff t^2 with t rising linearly in cos from its outer
- *   cone to its inner one (KHR_lights_punctual's). Paths after a specular event never meet them.
+ *   cone to its inner one (KHR_lights_punctual's). Light sampling is the only way to them: a
+ *   glossy lobe sees them through point_reflected (its value at the light's direction, no MIS),
+ *   paths after a mirror or a dielectric never meet them.
  * - Sky: constant radiance over the whole sphere of directions, cosine-sampled.
  * All estimators return irradiance E (RGB) at a point; outgoing diffuse radiance is kd/pi * E.
  *
@@ -66,6 +68,12 @@ class Lights {
     const bool sun = sun_.enabled && dot(dir, sun_.direction) >= sun_cos_max_;
     return sun ? sky_ + sun_.radiance : sky_;
   }
+  // The radiance a Phong lobe at p (unit shading normal n, geometric ng, both on wo's side)
+  // reflects towards wo from the point and spot lights: sum of f(wo, wi) I falloff cos / d^2,
+  // one shadow ray per light the lobe gives weight to. A delta light has no pdf for a lobe's
+  // ray to meet it by, so this is its whole contribution (no MIS weight).
+  Vec3 point_reflected(const PhongLobe& lobe, Vec3 wo, Vec3 p, Vec3 n, Vec3 ng, RayCounts& counts) const;
+  bool has_point_lights() const { return !scene_.point_lights.empty(); }
   // Emitted radiance seen from direction `toward_viewer` off triangle `tri` (one-sided).
   Vec3 emitted(uint32_t tri, Vec3 toward_viewer) const;
 

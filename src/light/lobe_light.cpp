@@ -26,7 +26,7 @@ Vec3 lobe_light_sampled(const Lights& lights, const PhongLobe& lobe, const Surfa
     const float w = weighted ? power_heuristic(d.pdf, lobe.pdf(sp.ns, wo, d.wi)) : 1.0f;
     sum += f * arriving * (dot(sp.ns, d.wi) * w / d.pdf);
   }
-  return sum;
+  return sum + lights.point_reflected(lobe, wo, sp.p, sp.ns, sp.ng, counts);
 }
 
 float lobe_hit_weight(const Lights& lights, const SurfacePoint& sp, float lobe_pdf, uint32_t tri, Vec3 q, Vec3 wi) {
@@ -46,6 +46,8 @@ Vec3 lobe_direct(const Lights& lights, const Accel& accel, const PhongLobe& lobe
   Vec3 sum(0);
   if (technique != LobeTechnique::lobe_only) sum += lobe_light_sampled(lights, lobe, sp, wo, s, counts, mis);
   if (technique == LobeTechnique::light_only) return sum;
+  // The lobe's ray never meets a delta light: alone, it takes their light from light sampling.
+  if (technique == LobeTechnique::lobe_only) sum += lights.point_reflected(lobe, wo, sp.p, sp.ns, sp.ng, counts);
   const Vec3 wi = lobe.sample(sp.ns, wo, u, v);
   const Vec3 weight = lobe.weight(sp.ns, wi);
   if (dot(wi, sp.ng) <= 0 || max_component(weight) <= 0) return sum;

@@ -7,7 +7,9 @@
  * - lobe sampling: the lobe's own ray, the emitter it reaches (or, where it escapes, the sky and
  *   the sun's disc) counted with the complementary weight p_lobe^2 / (p_lobe^2 + p_light^2).
  * Each emitter kind is its own integrand with its own light strategy, so the weights pair the
- * lobe with that kind's strategy alone. The camera path (gi/camera_path.cpp) uses the halves,
+ * lobe with that kind's strategy alone. Point and spot lights (delta lights) have light
+ * sampling only: the lobe evaluated at the light's direction, unweighted (Lights::point_reflected),
+ * part of the light half, and added to lobe sampling alone too (which cannot reach them). The camera path (gi/camera_path.cpp) uses the halves,
  * since the lobe's ray goes on as the path; lobe_direct() combines them into one estimator, or
  * gives either strategy alone and unweighted (for the tests).
  */
@@ -20,7 +22,8 @@
 namespace icr {
 
 // Light sampling's half at glossy vertex sp (wo towards the viewer): every strategy the scene
-// has, one direction each from `s`; `weighted` false counts them without MIS weights.
+// has, one direction each from `s`; `weighted` false counts them without MIS weights; plus the
+// point and spot lights, each with its shadow ray (never weighted).
 Vec3 lobe_light_sampled(const Lights& lights, const PhongLobe& lobe, const SurfacePoint& sp, Vec3 wo,
                         const LightSample& s, RayCounts& counts, bool weighted = true);
 
