@@ -9,6 +9,15 @@
  *   belong; a scene file may name the glTF in its meshes (its transform on top, the glTF's sun
  *   along); the camera's aspect ratio sets the side --width or --height leaves out, and
  *   --camera names a camera.
+ * - Texture references (a one-triangle glTF made in the test, whose TEXCOORD_0 at barycentrics
+ *   (b1, b2) is (b1, b2), TEXCOORD_1 the same swapped): a metallicRoughnessTexture maps per
+ *   texel (a metal texel: the base colour as its lobe, no diffuse part; a rough dielectric texel:
+ *   diffuse base colour, no lobe), texCoord 1 reads TEXCOORD_1, KHR_texture_transform's offset,
+ *   rotation and scale (the extension's own example: the lower left quadrant, turned clockwise)
+ *   and the samplers' REPEAT, CLAMP_TO_EDGE and MIRRORED_REPEAT give the texels they name, to
+ *   1e-5 at texel centres; a texCoord the primitive lacks, an unknown wrap mode and a bad
+ *   transform are one-line errors naming the file and the object; normalTexture and
+ *   occlusionTexture are named in the note.
  * Lights and PBR materials: test_gltf_lights.cpp.
  */
 #include <gtest/gtest.h>
@@ -19,6 +28,7 @@
 #include <set>
 
 #include "accel/accel.h"
+#include "core/error.h"
 #include "cli_support.h"
 #include "film/image_io.h"
 #include "light/lights.h"
@@ -154,6 +164,172 @@ TEST(GltfTwin, ASceneFileNamesItInMeshes) {
   ASSERT_EQ(from_file.triangle_count(), alone.triangle_count());
   EXPECT_NEAR(from_file.bounds.lo.y, alone.bounds.lo.y + 1, 1e-5f) << "the scene file's transform applies on top";
   EXPECT_TRUE(from_file.sun.enabled) << "the glTF's directional light comes along";
+}
+
+// ---- texture references ----
+
+// A 4x4 float texture (EXR: read as linear floats) in quadrants of colour, glTF's v down the
+// image: top left red, top right green, bottom left blue, bottom right white.
+void write_quadrants(const test::TempDir& dir, const std::string& name) {
+  Film film(4, 4);
+  for (int y = 0; y < 4; ++y)
+    for (int x = 0; x < 4; ++x)
+      film.at(x, y) = y < 2 ? (x < 2 ? Vec3(1, 0, 0) : Vec3(0, 1, 0)) : (x < 2 ? Vec3(0, 0, 1) : Vec3(1, 1, 1));
+  write_image(dir.path() / name, film);
+}
+
+// A 4x1 ramp: texel x holds (x + 1) / 4 in every channel.
+void write_ramp(const test::TempDir& dir, const std::string& name) {
+  Film film(4, 1);
+  for (int x = 0; x < 4; ++x) film.at(x, 0) = Vec3(float(x + 1) / 4);
+  write_image(dir.path() / name, film);
+}
+
+// One triangle (0,0,0), (1,0,0), (0,0,1) whose TEXCOORD_0 are (0,0), (1,0), (0,1) and
+// TEXCOORD_1 (0,0), (0,1), (1,0) (with `uv1`), material 0 as `material` gives it, textures,
+// images and samplers from the arguments. Returns the .gltf's path.
+std::filesystem::path triangle_gltf(const test::TempDir& dir, const std::string& material, const std::string& textures,
+                                    const std::string& images, const std::string& samplers = "[]", bool uv1 = true) {
+  const float data[] = {0, 0, 0, 1, 0, 0, 0, 0, 1, /* uv0 */ 0, 0, 1, 0, 0, 1, /* uv1 */ 0, 0, 0, 1, 1, 0};
+  dir.write("tri.bin", std::string(reinterpret_cast<const char*>(data), sizeof data));
+  const std::string attributes = std::string(R"({"POSITION": 0, "TEXCOORD_0": 1)") + (uv1 ? R"(, "TEXCOORD_1": 2})" : "}");
+  return dir.write("tri.gltf", R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+    "nodes": [{"mesh": 0}],
+    "meshes": [{"primitives": [{"attributes": )" + attributes + R"(, "material": 0}]}],
+    "materials": [)" + material + R"(], "textures": )" + textures + R"(, "images": )" + images +
+                                         R"(, "samplers": )" + samplers + R"(,
+    "extensionsUsed": ["KHR_texture_transform"],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
+                  {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC2"},
+                  {"bufferView": 2, "componentType": 5126, "count": 3, "type": "VEC2"}],
+    "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 24},
+                    {"buffer": 0, "byteOffset": 60, "byteLength": 24}],
+    "buffers": [{"uri": "tri.bin", "byteLength": 84}]})");
+}
+
+Scene load_gltf(const std::filesystem::path& file) {
+  SceneDesc desc;
+  MeshDesc mesh;
+  mesh.path = file;
+  desc.meshes.push_back(mesh);
+  return load_scene(desc);
+}
+
+// The message of the InputError that loading `file` throws ("" where it loads).
+std::string load_error(const std::filesystem::path& file) {
+  try {
+    load_gltf(file);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+void expect_near(Vec3 got, Vec3 want, const std::string& where) {
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], want[c], 1e-5f) << where << " channel " << c;
+}
+
+TEST(GltfTextures, MetallicRoughnessTextureMapsPerTexel) {
+  test::TempDir dir;
+  // 2x1: the left texel metal (B 1) and smooth (G 0.2), the right one a rough dielectric (B 0, G 1).
+  Film mr(2, 1);
+  mr.at(0, 0) = Vec3(0, 0.2f, 1);
+  mr.at(1, 0) = Vec3(0, 1, 0);
+  write_image(dir.path() / "mr.exr", mr);
+  const auto file = triangle_gltf(dir, R"({"name": "patchy", "pbrMetallicRoughness": {"baseColorFactor": [0.8, 0.6, 0.4, 1],
+      "metallicRoughnessTexture": {"index": 0}}, "normalTexture": {"index": 0}, "occlusionTexture": {"index": 0}})",
+                                  R"([{"source": 0, "sampler": 0}])", R"([{"uri": "mr.exr"}])",
+                                  R"([{"wrapS": 33071, "wrapT": 33071}])");
+  const Scene scene = load_gltf(file);
+  const Material& m = scene.materials[scene.tri_material[0]];
+  EXPECT_EQ(m.kind, SurfaceKind::diffuse);
+  EXPECT_TRUE(m.glossy()) << "a lobe material: its texels may be smooth";
+  ASSERT_GE(m.mr_texture, 0);
+  const SurfaceTerms metal = scene.terms(0, 0.25f, 0.5f), rough = scene.terms(0, 0.75f, 0.2f);
+  expect_near(metal.ks, Vec3(0.8f, 0.6f, 0.4f), "metal texel's lobe");
+  expect_near(metal.albedo, Vec3(0), "metal texel's diffuse part");
+  EXPECT_NEAR(metal.exponent, roughness_to_exponent(0.2f), 1e-2f);
+  expect_near(rough.ks, Vec3(0), "rough texel's lobe (folded)");
+  expect_near(rough.albedo, Vec3(0.8f, 0.6f, 0.4f), "rough texel's diffuse part");
+  expect_near(scene.albedo(0, 0.75f, 0.2f), rough.albedo, "albedo() agrees with terms()");
+  ASSERT_EQ(scene.report.unsupported.size(), 1u);
+  const std::string& note = scene.report.unsupported[0];
+  EXPECT_NE(note.find("normalTexture ('patchy')"), std::string::npos) << note;
+  EXPECT_NE(note.find("occlusionTexture ('patchy')"), std::string::npos) << note;
+  EXPECT_EQ(note.find("metallicRoughnessTexture"), std::string::npos) << note;
+}
+
+TEST(GltfTextures, TexCoordOneReadsTexcoord1) {
+  test::TempDir dir;
+  write_quadrants(dir, "q.exr");
+  const std::string images = R"([{"uri": "q.exr"}])", textures = R"([{"source": 0}])";
+  // TEXCOORD_0 at (b1, b2) = (0.25, 0.75) is the bottom left quadrant (blue); TEXCOORD_1 there
+  // is (0.75, 0.25), the top right one (green).
+  const Scene zero = load_gltf(triangle_gltf(dir, R"({"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}, "metallicFactor": 0}})",
+                                             textures, images));
+  expect_near(zero.albedo(0, 0.25f, 0.75f), Vec3(0, 0, 0.999f), "texCoord 0");
+  const Scene one = load_gltf(triangle_gltf(
+      dir, R"({"pbrMetallicRoughness": {"baseColorTexture": {"index": 0, "texCoord": 1}, "metallicFactor": 0}})", textures, images));
+  expect_near(one.albedo(0, 0.25f, 0.75f), Vec3(0, 0.999f, 0), "texCoord 1");
+  EXPECT_TRUE(one.report.unsupported.empty()) << one.report.unsupported[0];
+  // The same material on a primitive without TEXCOORD_1: one line naming the file, the primitive and the material.
+  const std::string error = load_error(triangle_gltf(
+      dir, R"({"name": "lightmapped", "pbrMetallicRoughness": {"baseColorTexture": {"index": 0, "texCoord": 1}}})", textures,
+      images, "[]", false));
+  EXPECT_NE(error.find("tri.gltf: mesh 0 primitive 0: its material 'lightmapped' reads texCoord 1, but the primitive has no TEXCOORD_1"),
+            std::string::npos)
+      << error;
+  EXPECT_EQ(error.find('\n'), std::string::npos);
+}
+
+TEST(GltfTextures, TextureTransformFollowsTheExtensionsExample) {
+  test::TempDir dir;
+  write_quadrants(dir, "q.exr");
+  // "The lower left quadrant of the source image, rotated clockwise 90 degrees": the triangle's
+  // uv (0.5, 0.5) lands at (0.25, 0.75), the blue quadrant's centre; the rotation the other way
+  // round would land at (-0.25, 1.25), the green one's under REPEAT.
+  const auto file = triangle_gltf(dir, R"({"pbrMetallicRoughness": {"metallicFactor": 0, "baseColorTexture": {"index": 0,
+      "extensions": {"KHR_texture_transform": {"offset": [0, 1], "rotation": 1.57079632679, "scale": [0.5, 0.5]}}}}})",
+                                  R"([{"source": 0}])", R"([{"uri": "q.exr"}])");
+  const Scene scene = load_gltf(file);
+  const Material& m = scene.materials[scene.tri_material[0]];
+  EXPECT_TRUE(m.kd_map.transformed);
+  expect_near(scene.albedo(0, 0.5f, 0.5f), Vec3(0, 0, 0.999f), "uv (0.5, 0.5)");
+  // (0.3, 0.6) -> scale (0.15, 0.3) -> rotate (0.3, -0.15) -> offset (0.3, 0.85): still blue.
+  expect_near(scene.albedo(0, 0.3f, 0.6f), Vec3(0, 0, 0.999f), "uv (0.3, 0.6)");
+  // Its texCoord overrides the reference's.
+  const Scene over = load_gltf(triangle_gltf(dir, R"({"pbrMetallicRoughness": {"metallicFactor": 0, "baseColorTexture": {"index": 0,
+      "extensions": {"KHR_texture_transform": {"texCoord": 1}}}}})", R"([{"source": 0}])", R"([{"uri": "q.exr"}])"));
+  EXPECT_EQ(over.materials[over.tri_material[0]].kd_map.set, 1);
+  expect_near(over.albedo(0, 0.25f, 0.75f), Vec3(0, 0.999f, 0), "texCoord 1 from the extension");
+  const std::string error = load_error(triangle_gltf(dir, R"({"name": "bad", "pbrMetallicRoughness": {"baseColorTexture": {"index": 0,
+      "extensions": {"KHR_texture_transform": {"scale": [2]}}}}})", R"([{"source": 0}])", R"([{"uri": "q.exr"}])"));
+  EXPECT_NE(error.find("tri.gltf: material 'bad': KHR_texture_transform's scale must be two numbers"), std::string::npos) << error;
+}
+
+TEST(GltfTextures, SamplersWrapEachAxis) {
+  test::TempDir dir;
+  write_ramp(dir, "ramp.exr");
+  // Texel centres of the ramp lie at u = 0.125 + k / 4. wrapS varies, wrapT is REPEAT (one row).
+  auto albedo_at = [&](int wrap_s, float u) {
+    const Scene scene = load_gltf(triangle_gltf(dir, R"({"pbrMetallicRoughness": {"metallicFactor": 0, "baseColorTexture": {"index": 0}}})",
+                                                R"([{"source": 0, "sampler": 0}])", R"([{"uri": "ramp.exr"}])",
+                                                R"([{"wrapS": )" + std::to_string(wrap_s) + "}]"));
+    return scene.albedo(0, u, 0.1f).x;  // outside the triangle: barycentrics extrapolate the coordinates
+  };
+  EXPECT_NEAR(albedo_at(10497, 1.375f), 0.5f, 1e-5f);    // REPEAT: 0.375, texel 1
+  EXPECT_NEAR(albedo_at(10497, -0.125f), 1.0f * 0.999f, 1e-5f);  // REPEAT: 0.875, texel 3
+  EXPECT_NEAR(albedo_at(33071, 1.375f), 0.999f, 1e-5f);  // CLAMP_TO_EDGE: the last texel
+  EXPECT_NEAR(albedo_at(33071, -0.7f), 0.25f, 1e-5f);    // CLAMP_TO_EDGE: the first
+  EXPECT_NEAR(albedo_at(33648, 1.375f), 0.75f, 1e-5f);   // MIRRORED_REPEAT: 2 - 1.375 = 0.625, texel 2
+  EXPECT_NEAR(albedo_at(33648, -0.125f), 0.25f, 1e-5f);  // MIRRORED_REPEAT: 0.125, texel 0
+  EXPECT_NEAR(albedo_at(33648, 2.125f), 0.25f, 1e-5f);   // MIRRORED_REPEAT: a period of 2
+  const std::string error = load_error(triangle_gltf(dir, R"({"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}})",
+                                                     R"([{"source": 0, "sampler": 0}])", R"([{"uri": "ramp.exr"}])",
+                                                     R"([{"wrapT": 1234}])"));
+  EXPECT_NE(error.find("tri.gltf: sampler 0: unknown wrapT 1234 (10497 REPEAT, 33071 CLAMP_TO_EDGE or 33648 MIRRORED_REPEAT)"),
+            std::string::npos)
+      << error;
 }
 
 }  // namespace

@@ -13,6 +13,8 @@ struct SurfacePoint {
   Vec3 ng;      // geometric normal, facing the viewer
   Vec3 ns;      // shading normal, facing the viewer
   Vec3 albedo;
+  Vec3 ks;              // the Phong lobe's or the mirror's reflectance here (Scene::terms)
+  float exponent = 0;   // the lobe's
   uint32_t tri = 0;
 };
 
@@ -27,7 +29,10 @@ inline SurfacePoint make_surface(const Scene& scene, const Hit& hit, Vec3 ray_di
   Vec3 ns = scene.shading_normal(hit.tri, hit.b1, hit.b2);
   if (dot(ns, s.ng) < 0) ns = -ns;
   s.ns = ns;
-  s.albedo = scene.albedo(hit.tri, hit.b1, hit.b2, detail);
+  const SurfaceTerms terms = scene.terms(hit.tri, hit.b1, hit.b2, detail);
+  s.albedo = terms.albedo;
+  s.ks = terms.ks;
+  s.exponent = terms.exponent;
   return s;
 }
 

@@ -13,7 +13,7 @@ namespace {
 SpecularEvent specular_event(const Material& m, const SurfacePoint& sp, const Hit& hit, Vec3 wo, Rng& rng) {
   switch (m.kind) {
     case SurfaceKind::mirror:
-      return mirror_event(wo, sp.ns, m.ks);
+      return mirror_event(wo, sp.ns, sp.ks);
     case SurfaceKind::dielectric: {
       const bool entering = dot(hit.geometric_normal, wo) > 0;  // the side the winding normal faces is outside
       return dielectric_event(wo, sp.ns, entering, m.ior, m.ks, m.tf, rng.uniform());
@@ -21,7 +21,7 @@ SpecularEvent specular_event(const Material& m, const SurfacePoint& sp, const Hi
     case SurfaceKind::diffuse:
       break;
   }
-  const PhongLobe lobe{m.ks, m.phong_exponent};
+  const PhongLobe lobe{sp.ks, sp.exponent};
   const float u = rng.uniform(), v = rng.uniform();
   SpecularEvent event;
   event.wi = lobe.sample(sp.ns, wo, u, v);
@@ -74,7 +74,7 @@ Vec3 camera_path_radiance(const ShadingContext& ctx, const RayQuery& cast, const
     from = LobeOrigin{};
     if (m.glossy()) {
       // The lobe's light by light sampling; the event's ray below brings the rest.
-      const PhongLobe lobe{m.ks, m.phong_exponent};
+      const PhongLobe lobe{sp.ks, sp.exponent};  // per texel (Scene::terms)
       const LightSample ls{events_rng.uniform(), events_rng.uniform(), events_rng.uniform()};
       radiance += throughput * lobe_light_sampled(ctx.lights, lobe, sp, -dir, ls, counts);
       from = LobeOrigin{true, sp, lobe.pdf(sp.ns, -dir, event.wi)};

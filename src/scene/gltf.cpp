@@ -34,7 +34,7 @@ constexpr float kLumensPerWatt = 683.0f;  // KHR_lights_punctual's photometric u
 // The extensions whose meaning the reader carries over (the rest are named where used).
 const std::set<std::string> kSupportedExtensions = {"KHR_lights_punctual", "KHR_materials_transmission",
                                                     "KHR_materials_ior", "KHR_materials_emissive_strength",
-                                                    "KHR_materials_specular"};
+                                                    "KHR_materials_specular", "KHR_texture_transform"};
 
 // ---- transforms ------------------------------------------------------------------------
 
@@ -433,8 +433,12 @@ class Materials {
     const float base_alpha = factor(pbr.baseColorFactor, 3, 1);
     p.metallic = float(std::isfinite(pbr.metallicFactor) ? pbr.metallicFactor : 1);
     p.roughness = float(std::isfinite(pbr.roughnessFactor) ? pbr.roughnessFactor : 1);
-    if (pbr.baseColorTexture.index >= 0) m.kd_texture = texture(pbr.baseColorTexture, m.name, Texture::Values::color);
-    if (pbr.metallicRoughnessTexture.index >= 0) note("metallicRoughnessTexture", quoted);
+    if (pbr.baseColorTexture.index >= 0)
+      m.kd_texture = texture(pbr.baseColorTexture, m.name, Texture::Values::color, m.kd_map);
+    TextureMap mr_map;
+    const int mr = pbr.metallicRoughnessTexture.index >= 0
+                       ? texture(pbr.metallicRoughnessTexture, m.name, Texture::Values::data, mr_map)
+                       : -1;
     if (g.normalTexture.index >= 0) note("normalTexture", quoted);
     if (g.occlusionTexture.index >= 0) note("occlusionTexture", quoted);
     float strength = 1;
@@ -464,15 +468,99 @@ class Materials {
       fail(file_ + ": material " + quoted + ": transmission, ior or emissiveStrength out of range");
     if (p.transmission > 0 && p.roughness > 0.05f) note("rough transmission (rendered smooth)", quoted);
     apply_metallic_roughness(m, p);
+    if (mr >= 0) carry_metallic_roughness(m, p, mr, mr_map, quoted);
     set_alpha(m, g, pbr, base_alpha, quoted);
     m.ke = Vec3(factor(g.emissiveFactor, 0, 0), factor(g.emissiveFactor, 1, 0), factor(g.emissiveFactor, 2, 0)) * strength;
     if (m.ke.x < 0 || m.ke.y < 0 || m.ke.z < 0 || !is_finite(m.ke)) fail(file_ + ": material " + quoted + ": negative emission");
     if (g.emissiveTexture.index >= 0 && m.emissive()) {
-      const int t = texture(g.emissiveTexture, m.name, Texture::Values::color, Decode::now);
+      TextureMap unused;  // the mean colour reads the whole image
+      const int t = texture(g.emissiveTexture, m.name, Texture::Values::color, unused, Decode::now);
       if (t >= 0) m.ke = m.ke * mean_color(scene_.textures[size_t(t)]);
       note("emissiveTexture (its mean colour scales the emission)", quoted);
     }
     return m;
+  }
+
+  // The metallicRoughnessTexture, per texel (pbr.h): the factors and the base colour stay for
+  // the texels; the kind stays the factors' (a mirror below roughness 0.05, else a lobe
+  // material, whose lobe a texel may fold into its diffuse part).
+  void carry_metallic_roughness(Material& m, const MetallicRoughness& p, int texture, const TextureMap& map,
+                                const std::string& quoted) {
+    if (texture < 0) return;  // its file is missing: reported with the others
+    if (m.kind == SurfaceKind::dielectric) {
+      note("metallicRoughnessTexture on a transmissive material (its factors used)", quoted);
+      return;
+    }
+    m.mr_texture = texture;
+    m.mr_map = map;
+    m.metallic_factor = std::clamp(p.metallic, 0.0f, 1.0f);
+    m.roughness_factor = std::clamp(p.roughness, 0.0f, 1.0f);
+    m.base_factor = vmax(p.base, Vec3(0));
+    const float f0 = (p.ior - 1) / (p.ior + 1);
+    m.dielectric_f0 = vmax(p.specular, Vec3(0)) * (f0 * f0);
+    if (m.kd_texture >= 0) m.kd_texture_scale = m.base_factor;
+    if (m.kind == SurfaceKind::diffuse) {
+      // A lobe material even where the factors alone fold the lobe: the texels may be smoother.
+      // ks and the exponent are the smoothest texel's bound, read only to know there is a lobe.
+      m.ks = vmin(vmax(m.dielectric_f0, m.base_factor * m.metallic_factor), Vec3(0.999f));
+      m.phong_exponent = std::max(1.0f, roughness_to_exponent(m.roughness_factor));
+    }
+  }
+
+  // How texture reference `info` reads its texture: texCoord, KHR_texture_transform (whose
+  // texCoord overrides the reference's) and the sampler's wrap modes.
+  TextureMap texture_map(const tg::TextureInfo& info, const std::string& quoted) {
+    TextureMap map;
+    int set = info.texCoord;
+    if (const auto ext = info.extensions.find("KHR_texture_transform"); ext != info.extensions.end()) {
+      const tg::Value& t = ext->second;
+      auto pair = [&](const char* key, double fallback, double out[2]) {
+        out[0] = out[1] = fallback;
+        if (!t.IsObject() || !t.Has(key)) return;
+        const tg::Value& v = t.Get(key);
+        if (!v.IsArray() || v.ArrayLen() != 2 || !v.Get(0).IsNumber() || !v.Get(1).IsNumber())
+          fail(file_ + ": material " + quoted + ": KHR_texture_transform's " + key + " must be two numbers");
+        out[0] = v.Get(0).GetNumberAsDouble();
+        out[1] = v.Get(1).GetNumberAsDouble();
+      };
+      double offset[2], scale[2];
+      pair("offset", 0, offset);
+      pair("scale", 1, scale);
+      const double rotation = number(t, "rotation", 0);
+      if (t.IsObject() && t.Has("texCoord")) set = int(number(t, "texCoord", set));
+      const double c = std::cos(rotation), s = std::sin(rotation);
+      // uv' = T R S uv (the extension's order), R = [cos sin; -sin cos].
+      const double m[6] = {c * scale[0], s * scale[1], -s * scale[0], c * scale[1], offset[0], offset[1]};
+      for (double x : m)
+        if (!std::isfinite(x) || std::fabs(x) > 1e6)
+          fail(file_ + ": material " + quoted + ": KHR_texture_transform is not finite (or beyond 1e6)");
+      map.transformed = true;
+      map.m00 = float(m[0]), map.m01 = float(m[1]), map.m10 = float(m[2]), map.m11 = float(m[3]);
+      map.offset_u = float(m[4]), map.offset_v = float(m[5]);
+    }
+    if (set < 0) fail(file_ + ": material " + quoted + ": texCoord " + std::to_string(set) + " is negative");
+    if (set > 1) note("texCoord " + std::to_string(set) + " (TEXCOORD_0 used; sets 0 and 1 are read)", quoted);
+    map.set = uint8_t(set == 1 ? 1 : 0);
+    const int sampler = model_.textures[size_t(info.index)].sampler;
+    if (sampler >= 0) {
+      if (size_t(sampler) >= model_.samplers.size())
+        fail(file_ + ": texture " + std::to_string(info.index) + ": sampler " + std::to_string(sampler) + " does not exist");
+      const tg::Sampler& smp = model_.samplers[size_t(sampler)];
+      map.wrap_u = wrap_mode(smp.wrapS, sampler, "wrapS");
+      map.wrap_v = wrap_mode(smp.wrapT, sampler, "wrapT");
+    }
+    return map;
+  }
+
+  Wrap wrap_mode(int code, int sampler, const char* which) {
+    switch (code) {
+      case TINYGLTF_TEXTURE_WRAP_REPEAT: return Wrap::repeat;
+      case TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE: return Wrap::clamp;
+      case TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT: return Wrap::mirror;
+      default:
+        fail(file_ + ": sampler " + std::to_string(sampler) + ": unknown " + which + " " + std::to_string(code) +
+             " (10497 REPEAT, 33071 CLAMP_TO_EDGE or 33648 MIRRORED_REPEAT)");
+    }
   }
 
   void set_alpha(Material& m, const tg::Material& g, const tg::PbrMetallicRoughness& pbr, float base_alpha,
@@ -482,7 +570,7 @@ class Materials {
     if (!mask && g.alphaMode != "BLEND") fail(file_ + ": material " + quoted + ": unknown alphaMode " + g.alphaMode);
     m.alpha = std::clamp(base_alpha, 0.0f, 1.0f);
     if (pbr.baseColorTexture.index >= 0 && has_alpha_channel(pbr.baseColorTexture.index))
-      m.alpha_texture = texture(pbr.baseColorTexture, m.name, Texture::Values::coverage);
+      m.alpha_texture = texture(pbr.baseColorTexture, m.name, Texture::Values::coverage, m.alpha_map);
     if (mask) {
       const float cutoff = std::isfinite(g.alphaCutoff) ? std::max(0.0f, float(g.alphaCutoff)) : 0.5f;
       if (m.alpha_texture >= 0) m.alpha_cutoff = cutoff;
@@ -541,11 +629,12 @@ class Materials {
   // Now: decoded before this returns (its texels are needed at load); else in `loads_`, like
   // the OBJs' textures. An embedded image is decoded now: its temporary file goes with it.
   enum class Decode { now, in_parallel };
-  int texture(const tg::TextureInfo& info, const std::string& material, Texture::Values values,
+  // `map` is set to how the reference reads the texture (texture_map).
+  int texture(const tg::TextureInfo& info, const std::string& material, Texture::Values values, TextureMap& map,
               Decode decode = Decode::in_parallel) {
     const std::string quoted = "'" + material + "'";
-    if (info.texCoord != 0) note("texCoord " + std::to_string(info.texCoord) + " (TEXCOORD_0 used)", quoted);
-    if (info.extensions.count("KHR_texture_transform")) note("KHR_texture_transform", quoted);
+    image_of(info.index);  // checks the index
+    map = texture_map(info, quoted);
     const std::pair<int, int> key{info.index, int(values)};
     if (auto it = loaded_.find(key); it != loaded_.end() && (decode == Decode::in_parallel || decoded_.count(key)))
       return it->second;
@@ -654,16 +743,29 @@ void append_primitive(Scene& scene, const tg::Model& model, const tg::Primitive&
       fail(file + ": " + what + ": POSITION element " + std::to_string(i) + " is out of range after its node's transform");
     scene.positions.push_back(v);
   }
-  AccessorData normals, uvs;
+  AccessorData normals, uvs, uvs1;
   if (auto n = prim.attributes.find("NORMAL"); n != prim.attributes.end()) {
     normals = accessor_data(model, n->second, 3, {TINYGLTF_COMPONENT_TYPE_FLOAT}, file, what + " NORMAL");
     if (normals.count != p.count) fail(file + ": " + what + ": NORMAL and POSITION differ in count");
   }
-  if (auto t = prim.attributes.find("TEXCOORD_0"); t != prim.attributes.end()) {
-    uvs = accessor_data(model, t->second, 2,
+  auto texcoords = [&](const std::string& name, AccessorData& out) {
+    const auto t = prim.attributes.find(name);
+    if (t == prim.attributes.end()) return;
+    out = accessor_data(model, t->second, 2,
                         {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
-                        file, what + " TEXCOORD_0");
-    if (uvs.count != p.count) fail(file + ": " + what + ": TEXCOORD_0 and POSITION differ in count");
+                        file, what + " " + name);
+    if (out.count != p.count) fail(file + ": " + what + ": " + name + " and POSITION differ in count");
+  };
+  texcoords("TEXCOORD_0", uvs);
+  // TEXCOORD_1 is kept only where the material reads it, and then it must be there.
+  const Material& mat = scene.materials[material];
+  const bool reads_set1 = (mat.kd_texture >= 0 && mat.kd_map.set == 1) || (mat.alpha_texture >= 0 && mat.alpha_map.set == 1) ||
+                          (mat.mr_texture >= 0 && mat.mr_map.set == 1);
+  if (reads_set1) {
+    texcoords("TEXCOORD_1", uvs1);
+    if (uvs1.count == 0)
+      fail(file + ": " + what + ": its material '" + mat.name + "' reads texCoord 1, but the primitive has no TEXCOORD_1");
+    scene.corner_uv1.resize(6 * scene.triangle_count(), 0.0f);  // the triangles before it read no set 1
   }
   const bool flip = world.determinant3() < 0;  // a mirroring transform turns the winding around
   const std::vector<uint32_t> tris = triangle_indices(model, prim, p.count, file, what);
@@ -675,7 +777,7 @@ void append_primitive(Scene& scene, const tg::Model& model, const tg::Primitive&
       ++scene.report.degenerate_skipped;
       continue;
     }
-    bool has_uv = uvs.count > 0;
+    bool has_uv = uvs.count > 0, has_uv1 = uvs1.count > 0;
     for (int i = 0; i < 3; ++i) {
       scene.indices.push_back(base + k[i]);
       Vec3 n(0);
@@ -684,16 +786,20 @@ void append_primitive(Scene& scene, const tg::Model& model, const tg::Primitive&
         if (is_finite(local) && length(local) > 0) n = world.normal(local);
       }
       scene.corner_normals.push_back(length(n) > 0.5f && is_finite(n) ? n : Vec3(0));
-      float u = 0, v = 0;
-      if (uvs.count) {
-        u = float(uvs.component(k[i], 0));
-        v = 1 - float(uvs.component(k[i], 1));  // glTF's v runs down the image, the renderer's up
-        if (!std::isfinite(u) || !std::isfinite(v)) has_uv = false;
-      }
-      scene.corner_uv.push_back(u);
-      scene.corner_uv.push_back(v);
+      auto push_uv = [&](const AccessorData& set, std::vector<float>& out, bool& usable) {
+        float u = 0, v = 0;
+        if (set.count) {
+          u = float(set.component(k[i], 0));
+          v = 1 - float(set.component(k[i], 1));  // glTF's v runs down the image, the renderer's up
+          if (!std::isfinite(u) || !std::isfinite(v)) usable = false;
+        }
+        out.push_back(u);
+        out.push_back(v);
+      };
+      push_uv(uvs, scene.corner_uv, has_uv);
+      if (reads_set1) push_uv(uvs1, scene.corner_uv1, has_uv1);
     }
-    scene.tri_has_uv.push_back(has_uv ? 1 : 0);
+    scene.tri_has_uv.push_back(uint8_t((has_uv ? 1 : 0) | (has_uv1 ? 2 : 0)));
     scene.tri_material.push_back(material);
     scene.bounds.extend(a);
     scene.bounds.extend(b);
@@ -761,7 +867,7 @@ void note_file_features(const tg::Model& model, Unsupported& unsupported) {
         unsupported["points and lines (skipped)"].push_back("mesh '" + mesh.name + "'");
     }
   for (const std::string& ext : model.extensionsUsed)
-    if (!kSupportedExtensions.count(ext) && ext.rfind("KHR_materials_", 0) != 0 && ext != "KHR_texture_transform")
+    if (!kSupportedExtensions.count(ext) && ext.rfind("KHR_materials_", 0) != 0)
       unsupported[ext];
   for (auto& [term, users] : unsupported) {
     std::sort(users.begin(), users.end());

@@ -56,4 +56,26 @@ void apply_metallic_roughness(Material& m, const MetallicRoughness& p) {
   if (m.kd_texture >= 0) m.kd_texture_scale = diffuse;
 }
 
+SurfaceTerms texel_metallic_roughness(const Material& m, Vec3 base, float metallic, float roughness) {
+  base = vmax(base, Vec3(0));
+  metallic = std::clamp(std::isfinite(metallic) ? metallic : 0.0f, 0.0f, 1.0f);
+  roughness = std::clamp(std::isfinite(roughness) ? roughness : 1.0f, 0.0f, 1.0f);
+  SurfaceTerms t;
+  Vec3 diffuse = base * (1 - metallic);
+  const Vec3 specular = m.dielectric_f0 * (1 - metallic) + base * metallic;
+  if (m.kind == SurfaceKind::diffuse) {
+    t.exponent = roughness_to_exponent(roughness);
+    if (t.exponent < 1) {  // as wide as the diffuse lobe: folded into it
+      t.exponent = 0;
+      diffuse = base;
+    } else {
+      t.ks = vmin(specular, Vec3(0.999f));
+    }
+  } else {
+    t.ks = vmin(specular, Vec3(0.999f));
+  }
+  t.albedo = vmin(diffuse, vmax(Vec3(0), Vec3(0.999f) - t.ks));
+  return t;
+}
+
 }  // namespace icr

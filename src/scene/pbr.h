@@ -12,6 +12,15 @@
  *   N < 1 (r above 0.73): the lobe is as wide as the diffuse one and is folded into it, Kd = B;
  *   r < 0.05 (N above 8e4): a mirror of reflectance S; else the Phong lobe S with exponent N.
  * Kd + Ks stays below 1 in every channel (the diffuse part is scaled down).
+ *
+ * A metallicRoughnessTexture (metal m = metallicFactor x B, roughness r = roughnessFactor x G)
+ * is mapped per texel the same way (texel_metallic_roughness), within what the material model
+ * holds: the material's kind is one for all its texels, chosen from the factors (a mirror where
+ * roughnessFactor < 0.05, else a Phong-lobe material), so a lobe material's texels take their
+ * own S, N and diffuse colour (a texel of N < 1 folds its lobe into the diffuse part, Kd = B;
+ * a texel below r = 0.05 keeps a lobe of N up to 1e6 rather than becoming a mirror), and a
+ * mirror's texels their own S and diffuse colour. A texture on a transmissive material is not
+ * carried (its factors are).
  */
 #pragma once
 #include "scene/scene.h"
@@ -33,5 +42,10 @@ float exponent_to_roughness(float exponent);
 // Sets kind, kd, ks, phong_exponent, ior, tf and, for a base colour texture (kd_texture set
 // before), kd_texture_scale and kd_texture_limit; `base` then scales the texture's colour.
 void apply_metallic_roughness(Material& m, const MetallicRoughness& p);
+
+// With a metallicRoughnessTexture: the terms at a texel of base colour `base`, metal and
+// roughness (the factors applied), for material m (kind, dielectric_f0 set by
+// apply_metallic_roughness's caller).
+SurfaceTerms texel_metallic_roughness(const Material& m, Vec3 base, float metallic, float roughness);
 
 }  // namespace icr

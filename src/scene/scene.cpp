@@ -10,6 +10,7 @@
 #include "core/format.h"
 #include "core/hash.h"
 #include "scene/gltf.h"
+#include "scene/pbr.h"
 #include "scene/texture_loads.h"
 
 namespace icr {
@@ -95,24 +96,42 @@ std::vector<std::string> light_warnings(const SceneDesc& desc, const Scene& scen
 
 }  // namespace
 
+bool Scene::uv(size_t tri, const TextureMap& map, float b1, float b2, float& u, float& v) const {
+  if (!((tri_has_uv[tri] >> map.set) & 1)) return false;
+  const float* uv = map.set == 0 ? &corner_uv[6 * tri] : &corner_uv1[6 * tri];
+  const float b0 = 1 - b1 - b2;
+  u = b0 * uv[0] + b1 * uv[2] + b2 * uv[4];
+  v = b0 * uv[1] + b1 * uv[3] + b2 * uv[5];
+  return true;
+}
+
 Vec3 Scene::albedo(size_t tri, float b1, float b2, Texture::Detail detail) const {
   const Material& m = materials[tri_material[tri]];
-  if (m.kd_texture < 0 || !tri_has_uv[tri]) return m.kd;
-  const float* uv = &corner_uv[6 * tri];
-  const float b0 = 1 - b1 - b2;
-  const float u = b0 * uv[0] + b1 * uv[2] + b2 * uv[4];
-  const float v = b0 * uv[1] + b1 * uv[3] + b2 * uv[5];
-  return vmin(textures[size_t(m.kd_texture)].bilinear(u, v, detail) * m.kd_texture_scale, m.kd_texture_limit);
+  if (m.mr_texture >= 0) return terms(tri, b1, b2, detail).albedo;
+  float u, v;
+  if (m.kd_texture < 0 || !uv(tri, m.kd_map, b1, b2, u, v)) return m.kd;
+  return vmin(textures[size_t(m.kd_texture)].lookup(m.kd_map, u, v, detail) * m.kd_texture_scale, m.kd_texture_limit);
+}
+
+SurfaceTerms Scene::terms(size_t tri, float b1, float b2, Texture::Detail detail) const {
+  const Material& m = materials[tri_material[tri]];
+  if (m.mr_texture < 0) return {albedo(tri, b1, b2, detail), m.ks, m.phong_exponent};
+  // Per texel: the base colour (map_Kd times the factor, else the factor) and metal and
+  // roughness (the texel's B and G times the factors; the factors alone without coordinates).
+  float u, v;
+  Vec3 base = m.base_factor;
+  if (m.kd_texture >= 0 && uv(tri, m.kd_map, b1, b2, u, v))
+    base = textures[size_t(m.kd_texture)].lookup(m.kd_map, u, v, detail) * m.kd_texture_scale;
+  Vec3 texel(1);
+  if (uv(tri, m.mr_map, b1, b2, u, v)) texel = textures[size_t(m.mr_texture)].lookup(m.mr_map, u, v, detail);
+  return texel_metallic_roughness(m, base, m.metallic_factor * texel.z, m.roughness_factor * texel.y);
 }
 
 float Scene::alpha(size_t tri, float b1, float b2) const {
   const Material& m = material(tri);
-  if (m.alpha_texture < 0 || !tri_has_uv[tri]) return m.alpha;
-  const float* uv = &corner_uv[6 * tri];
-  const float b0 = 1 - b1 - b2;
-  const float u = b0 * uv[0] + b1 * uv[2] + b2 * uv[4];
-  const float v = b0 * uv[1] + b1 * uv[3] + b2 * uv[5];
-  const float coverage = m.alpha * textures[size_t(m.alpha_texture)].bilinear(u, v).x;
+  float u, v;
+  if (m.alpha_texture < 0 || !uv(tri, m.alpha_map, b1, b2, u, v)) return m.alpha;
+  const float coverage = m.alpha * textures[size_t(m.alpha_texture)].lookup(m.alpha_map, u, v).x;
   if (m.alpha_cutoff < 0) return coverage;
   return coverage >= m.alpha_cutoff ? 1.0f : 0.0f;
 }
@@ -160,6 +179,7 @@ Scene load_scene(const SceneDesc& desc) {
 uint64_t scene_fingerprint(const Scene& scene) {
   uint64_t h = fnv1a(scene.positions.data(), scene.positions.size() * sizeof(Vec3));
   h = fnv1a(scene.indices.data(), scene.indices.size() * sizeof(uint32_t), h);
+  if (!scene.corner_uv1.empty()) h = fnv1a(scene.corner_uv1.data(), scene.corner_uv1.size() * sizeof(float), h);
   for (const Material& m : scene.materials) {
     h = fnv1a(&m.kd, sizeof(Vec3), h);
     h = fnv1a(&m.ke, sizeof(Vec3), h);
@@ -171,6 +191,17 @@ uint64_t scene_fingerprint(const Scene& scene) {
     if (scale.x != 1 || scale.y != 1 || scale.z != 1 || m.alpha_cutoff >= 0) {
       const float more[] = {scale.x, scale.y, scale.z, m.alpha_cutoff};
       h = fnv1a(more, sizeof more, h);
+    }
+    for (const TextureMap* map : {&m.kd_map, &m.alpha_map, &m.mr_map})
+      if (!map->plain() || map->set != 0) {
+        const float terms_of_map[] = {float(map->set), float(map->wrap_u), float(map->wrap_v), map->m00, map->m01,
+                                      map->m10, map->m11, map->offset_u, map->offset_v};
+        h = fnv1a(terms_of_map, sizeof terms_of_map, h);
+      }
+    if (m.mr_texture >= 0) {
+      const float pbr[] = {float(m.mr_texture), m.metallic_factor, m.roughness_factor, m.base_factor.x, m.base_factor.y,
+                           m.base_factor.z, m.dielectric_f0.x, m.dielectric_f0.y, m.dielectric_f0.z};
+      h = fnv1a(pbr, sizeof pbr, h);
     }
   }
   for (const PointLight& l : scene.point_lights) {

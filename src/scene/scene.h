@@ -32,6 +32,14 @@ struct Material {
   Vec3 kd_texture_limit{0.999f, 0.999f, 0.999f};  // map_Kd is clamped to it: Kd + Ks stays below 1
   Vec3 kd_texture_scale{1, 1, 1};  // map_Kd's colour is multiplied by it (glTF's baseColorFactor)
   float alpha_cutoff = -1;       // >= 0: coverage at or above it is opaque, below it clear (glTF MASK)
+  TextureMap kd_map, alpha_map;  // how map_Kd and map_d read their textures (glTF: set, transform, wrap)
+  // glTF's metallicRoughnessTexture: metal (B) and roughness (G) per texel, times the factors,
+  // mapped per texel as scene/pbr.h says (texel_metallic_roughness); -1: none.
+  int mr_texture = -1;
+  TextureMap mr_map;
+  float metallic_factor = 1, roughness_factor = 1;
+  Vec3 base_factor{1, 1, 1};     // with mr_texture: the base colour where there is no map_Kd
+  Vec3 dielectric_f0{0.04f, 0.04f, 0.04f};  // with mr_texture: a non-metal's specular colour
   bool emissive() const { return ke.x > 0 || ke.y > 0 || ke.z > 0; }
   bool glossy() const { return kind == SurfaceKind::diffuse && max_component(ks) > 0; }
   bool specular() const { return kind != SurfaceKind::diffuse; }
@@ -45,6 +53,14 @@ struct PointLight {
   Vec3 intensity;                 // radiant intensity, W/sr per channel
   Vec3 axis{0, 0, -1};            // unit, the way a spot light shines
   float cos_inner = -2, cos_outer = -2;  // a spot's cone (full inside inner, none outside outer); -2: a point light
+};
+
+// What shading reads at a point of a triangle: the diffuse albedo and the Phong lobe or mirror
+// reflectance with its exponent (per texel where the material has a metallicRoughnessTexture).
+struct SurfaceTerms {
+  Vec3 albedo{0, 0, 0};
+  Vec3 ks{0, 0, 0};
+  float exponent = 0;
 };
 
 // Wall seconds of the load's phases: the meshes (OBJ and MTL parsing and their conversion;
@@ -76,7 +92,10 @@ struct Scene {
   std::vector<uint32_t> tri_material;
   std::vector<Vec3> corner_normals;   // 3 per triangle, zero vector where the OBJ has none
   std::vector<float> corner_uv;       // 6 per triangle (u0 v0 u1 v1 u2 v2)
-  std::vector<uint8_t> tri_has_uv;
+  // glTF's TEXCOORD_1, 6 per triangle, up to the last triangle whose material reads it (an
+  // empty vector in scenes without one); other triangles' entries are zeros.
+  std::vector<float> corner_uv1;
+  std::vector<uint8_t> tri_has_uv;    // bit s: the triangle has usable coordinates of set s
   std::vector<Material> materials;
   std::vector<Texture> textures;
   Bounds bounds;
@@ -90,6 +109,9 @@ struct Scene {
   size_t triangle_count() const { return tri_material.size(); }
   Vec3 vertex(size_t tri, int corner) const { return positions[indices[3 * tri + size_t(corner)]]; }
   Vec3 albedo(size_t tri, float b1, float b2, Texture::Detail detail = Texture::Detail::full) const;
+  SurfaceTerms terms(size_t tri, float b1, float b2, Texture::Detail detail = Texture::Detail::full) const;
+  // The texture coordinates of `map`'s set at a point; false where the triangle has none.
+  bool uv(size_t tri, const TextureMap& map, float b1, float b2, float& u, float& v) const;
   Vec3 geometric_normal(size_t tri) const;  // unit, counter-clockwise winding
   Vec3 shading_normal(size_t tri, float b1, float b2) const;
   const Material& material(size_t tri) const { return materials[tri_material[tri]]; }

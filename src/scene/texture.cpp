@@ -4,6 +4,7 @@
 #include "scene/texture.h"
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 
 #include "core/color.h"
@@ -46,6 +47,7 @@ Texture Texture::load(const std::filesystem::path& path, const std::string& refe
     fail(referrer + ": texture " + name + " has an unusable size (" + std::to_string(width) + "x" +
          std::to_string(height) + ", " + std::to_string(input->channels()) + " channels)");
   const bool coverage = values == Values::coverage;
+  const bool data = values == Values::data;  // as stored: neither sRGB-decoded nor alpha
   const bool has_alpha = input->channels() == 2 || input->channels() >= 4;
   const int channels = coverage ? (has_alpha ? std::min(input->channels(), 4) : 1) : std::min(input->channels(), 3);
   Texture tex;
@@ -54,7 +56,7 @@ Texture Texture::load(const std::filesystem::path& path, const std::string& refe
   if (input->eight_bit()) {
     tex.full_.code_channels = coverage || channels < 3 ? 1 : 3;
     const int first = coverage ? channels - 1 : 0;  // coverage: the alpha channel, or the only one
-    tex.full_.table = &code_table(codec, !coverage);
+    tex.full_.table = &code_table(codec, !coverage && !data);
     const size_t row_bytes = size_t(width) * size_t(tex.full_.code_channels);
     // Pages are touched only as rows are decoded into them, so a file with too little data
     // fails having touched no more than it held.
@@ -68,7 +70,7 @@ Texture Texture::load(const std::filesystem::path& path, const std::string& refe
     tex.coarse_ = tex.full_.box_filtered(kCoarseSide);
     return tex;
   }
-  const bool encoded = input->integer_encoded() && !coverage;
+  const bool encoded = input->integer_encoded() && !coverage && !data;
   // In strips, so a file with too little data fails before the full allocation.
   std::vector<float> raw;
   for (int y0 = 0; y0 < height; y0 += kStripRows) {
@@ -87,6 +89,18 @@ Texture Texture::load(const std::filesystem::path& path, const std::string& refe
   }
   tex.coarse_ = tex.full_.box_filtered(kCoarseSide);
   return tex;
+}
+
+Vec3 Texture::lookup(const TextureMap& map, float u, float v, Detail detail) const {
+  const Level& level = detail == Detail::coarse ? coarse_ : full_;
+  if (map.plain()) return level.bilinear(u, v);
+  float s = u, t = 1 - v;  // glTF's coordinates, v down the image
+  if (map.transformed) {
+    const float ts = map.m00 * s + map.m01 * t + map.offset_u, tt = map.m10 * s + map.m11 * t + map.offset_v;
+    s = ts;
+    t = tt;
+  }
+  return level.bilinear(s, t, map.wrap_u, map.wrap_v);
 }
 
 Texture::Level Texture::Level::box_filtered(int max_side) const {
@@ -119,6 +133,49 @@ Vec3 Texture::Level::bilinear(float u, float v) const {
   auto wrap = [](int i, int n) { return ((i % n) + n) % n; };
   const int x0 = wrap(int(fx), width), x1 = wrap(int(fx) + 1, width);
   const int y0 = wrap(int(fy), height), y1 = wrap(int(fy) + 1, height);
+  return (texel(x0, y0) * (1 - tx) + texel(x1, y0) * tx) * (1 - ty) +
+         (texel(x0, y1) * (1 - tx) + texel(x1, y1) * tx) * ty;
+}
+
+}  // namespace icr
+
+namespace icr {
+namespace {
+
+// Texel index i of an axis of n texels under `wrap`.
+int wrapped(int i, int n, Wrap wrap) {
+  switch (wrap) {
+    case Wrap::repeat: return ((i % n) + n) % n;
+    case Wrap::clamp: return std::clamp(i, 0, n - 1);
+    case Wrap::mirror: {
+      const int k = ((i % (2 * n)) + 2 * n) % (2 * n);
+      return k < n ? k : 2 * n - 1 - k;
+    }
+  }
+  return 0;
+}
+
+// A coordinate reduced to one period of its wrap mode (repeat: [0, 1), mirror: [0, 2)), so
+// that far coordinates keep their fraction's digits and texel indices stay in int range.
+float reduced(float c, Wrap wrap) {
+  if (!std::isfinite(c)) return 0;
+  switch (wrap) {
+    case Wrap::repeat: return c - std::floor(c);
+    case Wrap::clamp: return std::clamp(c, 0.0f, 1.0f);
+    case Wrap::mirror: return c - 2 * std::floor(c / 2);
+  }
+  return 0;
+}
+
+}  // namespace
+
+Vec3 Texture::Level::bilinear(float u, float v, Wrap wrap_u, Wrap wrap_v) const {
+  const float x = reduced(u, wrap_u) * float(width) - 0.5f;
+  const float y = reduced(v, wrap_v) * float(height) - 0.5f;
+  const float fx = std::floor(x), fy = std::floor(y);
+  const float tx = x - fx, ty = y - fy;
+  const int x0 = wrapped(int(fx), width, wrap_u), x1 = wrapped(int(fx) + 1, width, wrap_u);
+  const int y0 = wrapped(int(fy), height, wrap_v), y1 = wrapped(int(fy) + 1, height, wrap_v);
   return (texel(x0, y0) * (1 - tx) + texel(x1, y0) * tx) * (1 - ty) +
          (texel(x0, y1) * (1 - tx) + texel(x1, y1) * tx) * ty;
 }

@@ -9,7 +9,11 @@
  * with a non-finite channel as black.
  * A coverage texture (map_d) holds one value per texel in every channel: the image's alpha
  * where it has one (2 or 4 channels), else its first channel, as stored (not sRGB-decoded).
- * Lookups are bilinear with repeat wrapping; v = 0 is the bottom row (OBJ convention).
+ * A data texture (glTF's metallicRoughnessTexture) keeps its RGB as stored (not sRGB-decoded).
+ * Lookups are bilinear, each axis wrapped by repeat (the default), clamp-to-edge or mirrored
+ * repeat (glTF's samplers); v = 0 is the bottom row (OBJ convention). lookup() first maps the
+ * coordinates through a TextureMap's affine transform (KHR_texture_transform), given in glTF's
+ * convention (v down the image) and applied there.
  * Besides the full image it keeps a box-filtered copy of at most kCoarseSide texels a side (in
  * floats) for secondary rays: a record averages hundreds of hemisphere hits, so texel detail
  * there is invisible, while random reads into a large texture cost a cache miss each.
@@ -27,15 +31,31 @@
 
 namespace icr {
 
+// How texture coordinates wrap outside [0, 1] (glTF's sampler wrapS / wrapT).
+enum class Wrap : uint8_t { repeat, clamp, mirror };
+
+// How a material reads one texture: which coordinate set of its triangles (0 or 1: glTF's
+// texCoord), an affine transform of them (KHR_texture_transform: (u, v) -> M (u, v) + offset in
+// glTF's coordinates, M = rotation x scale) and the wrap modes.
+struct TextureMap {
+  uint8_t set = 0;
+  Wrap wrap_u = Wrap::repeat, wrap_v = Wrap::repeat;
+  bool transformed = false;
+  float m00 = 1, m01 = 0, m10 = 0, m11 = 1, offset_u = 0, offset_v = 0;
+  bool plain() const { return !transformed && wrap_u == Wrap::repeat && wrap_v == Wrap::repeat; }
+};
+
 class Texture {
  public:
   // Throws InputError naming `path` (and `referrer`) when the file cannot be read.
-  enum class Values { color, coverage };
+  enum class Values { color, coverage, data };
   static Texture load(const std::filesystem::path& path, const std::string& referrer, Values values = Values::color);
   enum class Detail { full, coarse };
   static constexpr int kCoarseSide = 64;
 
   Vec3 bilinear(float u, float v, Detail detail = Detail::full) const;
+  // Through `map`'s transform and wrap modes (its set is the caller's business).
+  Vec3 lookup(const TextureMap& map, float u, float v, Detail detail = Detail::full) const;
   int width() const { return full_.width; }
   int height() const { return full_.height; }
   // Bytes a texel of the full image takes: 1 or 3 for 8-bit files, 12 for float storage.
@@ -65,6 +85,7 @@ class Texture {
       return code_channels == 3 ? Vec3(t[c[0]], t[c[1]], t[c[2]]) : Vec3(t[c[0]]);
     }
     Vec3 bilinear(float u, float v) const;
+    Vec3 bilinear(float u, float v, Wrap wrap_u, Wrap wrap_v) const;  // u, v in the image's convention (v down)
     Level box_filtered(int max_side) const;
   };
   Level full_, coarse_;
