@@ -91,7 +91,7 @@ endfunction()
 
 icr_part(core LIBS TBB::tbb Threads::Threads ${CMAKE_DL_LIBS}
   SOURCES src/core/sampling.cpp src/core/error.cpp src/core/atomic_file.cpp src/core/progress.cpp src/core/image_codec.cpp
-          src/core/module.cpp src/core/large_buffer.cpp)
+          src/core/module.cpp src/core/large_buffer.cpp src/core/worker_threads.cpp)
 set_target_properties(icr_core PROPERTIES POSITION_INDEPENDENT_CODE ON)  # the image module links it too
 
 # The image module: the only code that links OpenImageIO (hundreds of shared libraries, slow to load),

@@ -7,11 +7,14 @@
 # PROCESSORS is the cores a test keeps busy (ctest -j counts them); RUN_SERIAL runs it alone,
 # for a test that oversubscribes the machine on purpose (8 or 64 threads).
 find_package(GTest REQUIRED)
+# Every test's main(): GoogleTest's, then oneTBB's workers joined before exit (test_main.cpp).
+add_library(icr_test_main STATIC test_main.cpp)
+target_link_libraries(icr_test_main PRIVATE icrender_core GTest::gtest)
 
 function(icr_test name)
   cmake_parse_arguments(T "RUN_SERIAL" "TIMEOUT;PROCESSORS" "LABELS" ${ARGN})
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE icrender_core GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE icr_test_main icrender_core GTest::gtest)
   target_compile_definitions(${name} PRIVATE ICRENDER_BIN="$<TARGET_FILE:icrender>"
                              ICRENDER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   add_dependencies(${name} icrender)

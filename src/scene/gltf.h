@@ -4,8 +4,9 @@
  * texture path (scene/texture.h, OpenImageIO) like MTL textures.
  * The default scene's node hierarchy (matrix or translation, rotation, scale per node) places
  * each mesh's triangle primitives (strips and fans too): indices, POSITION, NORMAL (flat
- * shading where absent) and TEXCOORD_0. Materials map as scenes/README.md, "glTF", says
- * (scene/pbr.h); KHR_lights_punctual's point and spot lights become Scene::point_lights and the
+ * shading where absent), TEXCOORD_0 and, where the material reads texCoord 1, TEXCOORD_1.
+ * Materials map as scenes/README.md, "glTF", says (scene/pbr.h), their textures read through
+ * their texCoord, KHR_texture_transform and sampler wrap modes (TextureMap, scene/texture.h); KHR_lights_punctual's point and spot lights become Scene::point_lights and the
  * first directional light Scene::sun, converted from lux and candela at 683 lm/W. What cannot be
  * expressed is named once in Scene::report.unsupported. Malformed files (a truncated .glb, views
  * or accessors past their buffers, non-finite positions, unknown required extensions) are
