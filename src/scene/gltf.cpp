@@ -527,7 +527,12 @@ class Materials {
       pair("offset", 0, offset);
       pair("scale", 1, scale);
       const double rotation = number(t, "rotation", 0);
-      if (t.IsObject() && t.Has("texCoord")) set = int(number(t, "texCoord", set));
+      if (t.IsObject() && t.Has("texCoord")) {
+        const double override_set = number(t, "texCoord", -1);
+        if (!(override_set >= 0 && override_set <= 255 && override_set == std::floor(override_set)))
+          fail(file_ + ": material " + quoted + ": KHR_texture_transform's texCoord must be a small non-negative integer");
+        set = int(override_set);
+      }
       const double c = std::cos(rotation), s = std::sin(rotation);
       // uv' = T R S uv (the extension's order), R = [cos sin; -sin cos].
       const double m[6] = {c * scale[0], s * scale[1], -s * scale[0], c * scale[1], offset[0], offset[1]};
