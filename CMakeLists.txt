@@ -52,6 +52,11 @@ find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 # Debian's OpenImageIO CMake package names /usr/include/opencv4; pkg-config does not.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+# The built-in codec (core/builtin_codec.h): JPEG reading, EXR and PNG writing without the image
+# module, through the libraries OpenImageIO uses for them.
+pkg_check_modules(JPEG REQUIRED IMPORTED_TARGET libjpeg)
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
+pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)
 
 # jemalloc for the executables that render, with huge pages (src/cli/malloc_conf.cpp). Off in the
 # sanitizer builds: their runtimes replace malloc themselves.
@@ -89,9 +94,9 @@ function(icr_part name)
   target_link_libraries(icr_${name} PUBLIC ${P_DEPENDS} ${P_LIBS})
 endfunction()
 
-icr_part(core LIBS TBB::tbb Threads::Threads ${CMAKE_DL_LIBS}
+icr_part(core LIBS TBB::tbb Threads::Threads ${CMAKE_DL_LIBS} PkgConfig::JPEG PkgConfig::PNG PkgConfig::OPENEXR
   SOURCES src/core/sampling.cpp src/core/error.cpp src/core/atomic_file.cpp src/core/progress.cpp src/core/image_codec.cpp
-          src/core/module.cpp src/core/large_buffer.cpp)
+          src/core/builtin_codec.cpp src/core/module.cpp src/core/large_buffer.cpp)
 set_target_properties(icr_core PROPERTIES POSITION_INDEPENDENT_CODE ON)  # the image module links it too
 
 # The image module: the only code that links OpenImageIO (hundreds of shared libraries, slow to load),
@@ -137,7 +142,6 @@ endif()
 # The viewer (`icrender view`): an HTTP server (cpp-httplib) over progressive renders, and its
 # page, data/viewer/, compiled in as bytes (cmake/embed_files.cmake) so that it needs no path.
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
-pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 file(GLOB icr_viewer_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/viewer/*)
 set(icr_viewer_assets ${CMAKE_BINARY_DIR}/generated/viewer_assets.cpp)
 add_custom_command(OUTPUT ${icr_viewer_assets}

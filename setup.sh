@@ -15,7 +15,7 @@ cd "$(dirname "$0")"
 
 packages=(cmake g++ make pkg-config libtbb-dev libembree-dev libopenimageio-dev openimageio-tools
           libtinyobjloader-dev libtinygltf-dev nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev libjemalloc-dev
-          openmpi-bin libopenmpi-dev dpkg-dev file libcpp-httplib-dev libpng-dev)
+          openmpi-bin libopenmpi-dev dpkg-dev file libcpp-httplib-dev libpng-dev libjpeg-dev libopenexr-dev)
 extras=(ffmpeg python3-matplotlib linux-perf povray chromium)
 cmake_args=()
 for arg in "$@"; do

@@ -153,6 +153,7 @@ void render_frames(const Options& o, const SceneDesc& desc, Renderer& renderer, 
 void write_run_stats(const Options& o, const RenderStats& stats, const FramesOutput& out) {
   nlohmann::json j = stats_to_json(stats);
   j["peak_rss_mb"] = peak_rss_mb();
+  j["image_module"] = image_module_loaded();  // OpenImageIO loaded (core/image_codec.h)
   if (o.frames > 1) {
     j["frames"] = out.frames;
     j["mean_fps_2_to_f"] = out.later_frames_seconds > 0 ? double(o.frames - 1) / out.later_frames_seconds : 0.0;
@@ -216,11 +217,12 @@ int run_render(const Options& o, Cluster& cluster) {
     }
     apply_overrides(o, desc);
     check_combinations(o, desc, variant);
-    // Textures and the output image need the image module: load it while the meshes load (not
-    // before: a refused scene file or option costs no module load). Only rank 0 writes images;
-    // another rank loads the module when a texture needs it (scene/texture.cpp), and not at all
-    // for a scene without textures (its load takes CPU time that the ranks' cores share).
-    if (cluster.root()) image_module.emplace();
+    // An output image of a format the built-in writers do not take (.hdr) needs the image
+    // module: load it while the meshes load (not before: a refused scene file or option costs no
+    // module load). Only rank 0 writes images. Textures start its load themselves, the first
+    // one of a format that the built-in reader does not take (scene/texture_loads.h); a render
+    // of .exr or .png with JPEG textures or none never loads it.
+    if (cluster.root() && !writes_without_module(o.output)) image_module.emplace();
     scene = load_scene(desc, textures);
   } catch (...) {
     setup_error = std::current_exception();

@@ -15,9 +15,15 @@
  *
  * The module is found as core/module.h says; a missing or broken one is an InputError naming
  * the paths tried.
+ *
+ * open_image_file and write_image_file take the common formats without the module: JPEG files
+ * are read, EXR and PNG files written by core/builtin_codec.h (libjpeg-turbo, OpenEXR, libpng),
+ * so that a render of a scene whose textures are JPEG files never loads it. Every other format
+ * goes through the module.
  */
 #pragma once
 #include <cstddef>
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -62,6 +68,27 @@ struct ImageCodec {
 
 // The codec, loading the module on the first call (thread-safe; later calls are free).
 const ImageCodec& image_codec();
+
+// Whether this process has started loading the image module.
+bool image_module_loaded();
+
+// An image file opened for reading: a JPEG by the built-in reader, any other file (or a JPEG it
+// leaves to the module: CMYK) through the module. Null with `error` set on failure.
+std::unique_ptr<ImageReader> open_image_file(const std::string& path, std::string& error);
+
+// Whether open_image_file takes `path` without the module (a JPEG file; false if unreadable).
+bool opens_without_module(const std::string& path);
+
+// As ImageCodec::write_rgb: .exr and .png files by the built-in writers, others by the module.
+bool write_image_file(const std::string& path, int width, int height, const float* rgb, bool eight_bit,
+                      std::string& error);
+
+// Whether write_image_file writes `path` without the module (by its extension: .exr or .png).
+bool writes_without_module(const std::string& path);
+
+// The float each 8-bit code reads as: code * (1 / 255) in float, OpenImageIO's conversion
+// (test_builtin_codec checks it against the module's codes_to_float for every code).
+const std::array<float, 256>& code_floats();
 
 // Starts loading the module in a thread of its own; finish() and the destructor wait for it.
 class ImageCodecPreload {

@@ -43,17 +43,16 @@ void write_image(const fs::path& path, const Film& film) {
       const float v = film.pixels[i][c];
       data[3 * i + size_t(c)] = png ? linear_to_srgb(std::clamp(v, 0.0f, 1.0f)) : v;
     }
-  const ImageCodec& codec = image_codec();
   write_file_atomically(path, [&](const fs::path& temporary) {
     std::string error;
-    if (!codec.write_rgb(temporary.string(), film.width, film.height, data.data(), png, error))
+    if (!write_image_file(temporary.string(), film.width, film.height, data.data(), png, error))
       fail(path.string() + ": cannot write image: " + error);
   });
 }
 
 Film read_image(const fs::path& path) {
   std::string error;
-  const std::unique_ptr<ImageReader> in = image_codec().open(path.string(), error);
+  const std::unique_ptr<ImageReader> in = open_image_file(path.string(), error);
   if (!in) fail(path.string() + ": cannot read image: " + error);
   Film film(in->width(), in->height());
   const int channels = in->channels();

@@ -527,7 +527,7 @@ class Materials {
 
   static int channels(const fs::path& path) {
     std::string error;
-    const auto reader = image_codec().open(path.string(), error);
+    const auto reader = open_image_file(path.string(), error);
     return reader ? reader->channels() : 1;
   }
 

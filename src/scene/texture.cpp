@@ -17,14 +17,12 @@ constexpr int kMaxTextureSide = 16384;
 constexpr size_t kMaxTexels = size_t(1) << 26;  // 8192 x 8192: 768 MiB as linear RGB floats
 constexpr int kStripRows = 64;
 
-// The linear values of the 256 codes: through the codec's conversion to float (what reading
-// floats gave), then sRGB-decoded for colour. Built once, on the first 8-bit texture.
-const std::array<float, 256>& code_table(const ImageCodec& codec, bool srgb) {
-  static const auto tables = [&codec] {
-    std::array<uint8_t, 256> codes;
-    for (int i = 0; i < 256; ++i) codes[size_t(i)] = uint8_t(i);
+// The linear values of the 256 codes: the float each code reads as (core/image_codec.h), then
+// sRGB-decoded for colour. Built once, on the first 8-bit texture.
+const std::array<float, 256>& code_table(bool srgb) {
+  static const auto tables = [] {
     std::array<std::array<float, 256>, 2> t;  // [0]: as stored, [1]: sRGB-decoded
-    codec.codes_to_float(codes.data(), t[0].data(), codes.size());
+    t[0] = code_floats();
     for (size_t i = 0; i < 256; ++i) t[1][i] = std::max(0.0f, srgb_to_linear(t[0][i]));
     return t;
   }();  // C++ statics: one thread builds, others wait
@@ -35,9 +33,8 @@ const std::array<float, 256>& code_table(const ImageCodec& codec, bool srgb) {
 
 Texture Texture::load(const std::filesystem::path& path, const std::string& referrer, Values values) {
   const std::string name = path.string();
-  const ImageCodec& codec = image_codec();
   std::string error;
-  const std::unique_ptr<ImageReader> input = codec.open(name, error);
+  const std::unique_ptr<ImageReader> input = open_image_file(name, error);
   if (!input) fail(referrer + ": cannot read texture " + name + ": " + error);
   const int width = input->width(), height = input->height();
   // The header can claim anything: refuse absurd sizes before allocating for them.
@@ -54,7 +51,7 @@ Texture Texture::load(const std::filesystem::path& path, const std::string& refe
   if (input->eight_bit()) {
     tex.full_.code_channels = coverage || channels < 3 ? 1 : 3;
     const int first = coverage ? channels - 1 : 0;  // coverage: the alpha channel, or the only one
-    tex.full_.table = &code_table(codec, !coverage);
+    tex.full_.table = &code_table(!coverage);
     const size_t row_bytes = size_t(width) * size_t(tex.full_.code_channels);
     // Pages are touched only as rows are decoded into them, so a file with too little data
     // fails having touched no more than it held.

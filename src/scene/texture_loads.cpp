@@ -11,12 +11,16 @@ namespace icr {
 int TextureLoads::add(Scene& scene, const std::filesystem::path& file, const std::string& referrer,
                       Texture::Values values) {
   scene.textures.emplace_back();
+  // A file the built-in reader takes (a JPEG) needs no image module; for any other, start the
+  // module's load now, in a thread of its own, so that it overlaps the meshes' loading.
+  if (!module_ && !opens_without_module(file.string())) module_.emplace();
   Slot& slot = slots_.emplace_back();
   slot.index = int(scene.textures.size() - 1);
   arena_.execute([&] {
     tasks_.run([&slot, file, referrer, values] {
       try {
-        image_codec();  // waits for the image module where it still loads: not decoding time
+        // Waits for the image module where this file needs it and it still loads: not decoding time.
+        if (!opens_without_module(file.string())) image_codec();
         const auto start = Clock::now();
         slot.texture = Texture::load(file, referrer, values);
         slot.seconds = seconds_since(start);

@@ -9,17 +9,21 @@
  * own: a thread waiting inside another parallel algorithm (Embree's build) never takes one of
  * them, which could block it until the image module is loaded. The destructor cancels and
  * waits for tasks left running (a load that failed elsewhere).
+ * A JPEG decodes without the image module (core/builtin_codec.h); the first texture of another
+ * format starts the module's load in a thread of its own (core/image_codec.h's preload).
  */
 #pragma once
 #include <deque>
 #include <exception>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 
+#include "core/image_codec.h"
 #include "scene/scene.h"
 
 namespace icr {
@@ -48,6 +52,7 @@ class TextureLoads {
     double seconds = 0;  // the task's decoding time
   };
   std::deque<Slot> slots_;  // a deque: adding slots leaves the running tasks' references valid
+  std::optional<ImageCodecPreload> module_;  // started by the first texture that needs the module
   tbb::task_arena arena_;
   tbb::task_group tasks_;
   bool finished_ = false;
