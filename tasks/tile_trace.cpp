@@ -31,12 +31,13 @@ void sample_2d(int i, int n, uint32_t scramble, Rng& rng, bool progressive, floa
   progressive_2d(uint32_t(i), scramble, u, v);
 }
 
-// The emitter choice of light sample i of n in a pixel, spread over [0, 1) as sample_2d spreads
+// The emitter choice of light sample i in a pixel, spread over [0, 1) as sample_2d spreads
 // the point on the emitter: a random choice leaves a pixel's few samples unevenly spread over
-// lights of similar share (the Conference room's six).
-float pick_1d(int i, int n, uint32_t scramble, Rng& rng, bool progressive) {
-  return progressive ? progressive_1d(uint32_t(i), scramble) : stratified_1d(i, n, scramble, rng.uniform());
-}
+// lights of similar share (the Conference room's six). The same progressive sequence with fixed
+// sampling too: stratified_1d's strata, visited in the order of i, would give each emitter the
+// samples of a band of stratum_2d's rows, so that a pixel sampled only part of each emitter
+// however many samples it took.
+float pick_1d(int i, uint32_t scramble) { return progressive_1d(uint32_t(i), scramble); }
 
 // What a camera sample's lookups may answer from under the settings' LookupMode: the tile's
 // candidate sets and the pixel's last answers (cached_indirect.h).
@@ -89,7 +90,7 @@ Vec3 shade_camera_sample(const PassContext& pass, CameraSample& cs, const RayQue
     for (int l = 0; l < light_samples; ++l) {
       LightSample ls{};
       sample_2d(sample * light_samples + l, strata, scramble ^ 0x9e3779b9u, rng, progressive, ls.u, ls.v);
-      ls.pick = pick_1d(sample * light_samples + l, strata, scramble ^ 0x85ebca6bu, rng, progressive);
+      ls.pick = pick_1d(sample * light_samples + l, scramble ^ 0x85ebca6bu);
       e += ctx.lights.irradiance(sp.p, sp.ns, sp.ng, ls, stats.rays, sky);
     }
     e *= 1.0f / float(light_samples);

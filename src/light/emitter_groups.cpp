@@ -183,10 +183,13 @@ float EmitterGroups::probability(uint32_t g, Vec3 p, Vec3 n) const {
   return total > 0 ? weight(groups_[g], p, n) / total : 0.0f;
 }
 
-const EmitterGroups::Triangle& EmitterGroups::triangle_by_power(const EmitterGroup& g, float pick) const {
+const EmitterGroups::Triangle& EmitterGroups::triangle_by_power(const EmitterGroup& g, float& u) const {
   const auto begin = triangles_.begin() + g.first, end = begin + g.count;
-  const auto it = std::lower_bound(begin, end, pick, [](const Triangle& t, float x) { return t.cdf < x; });
-  return it == end ? *(end - 1) : *it;
+  const auto found = std::lower_bound(begin, end, u, [](const Triangle& t, float x) { return t.cdf < x; });
+  const auto it = found == end ? end - 1 : found;
+  const float lo = it == begin ? 0.0f : (it - 1)->cdf;
+  u = it->pmf > 0 ? std::clamp((u - lo) / it->pmf, 0.0f, 0x1.fffffep-1f) : 0.0f;
+  return *it;
 }
 
 }  // namespace icr

@@ -67,8 +67,11 @@ class EmitterGroups {
   GroupChoice choose(Vec3 p, Vec3 n, float pick) const;
   // The probability that choose() returns group g at (p, n): the pmf tests check it sums to 1.
   float probability(uint32_t g, Vec3 p, Vec3 n) const;
-  // A triangle of group g by power, for a pick number in [0, 1).
-  const Triangle& triangle_by_power(const EmitterGroup& g, float pick) const;
+  // A triangle of group g by power, for a number u in [0, 1), which it rescales to [0, 1) within
+  // the triangle's share: the first coordinate of a light sample both chooses the triangle and
+  // places the point in it, so a pixel's stratified points stay stratified over the whole
+  // group (a separate choice would give each triangle of a quad an uneven subset of them).
+  const Triangle& triangle_by_power(const EmitterGroup& g, float& u) const;
 
  private:
   float weight(const EmitterGroup& g, Vec3 p, Vec3 n) const;

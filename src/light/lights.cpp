@@ -87,9 +87,10 @@ Vec3 Lights::cone_irradiance(const GroupChoice& choice, Vec3 p, Vec3 n, Vec3 ng,
 
 Vec3 Lights::triangle_irradiance(const GroupChoice& choice, Vec3 p, Vec3 n, Vec3 ng, const LightSample& s,
                                  RayCounts& counts) const {
-  const EmitterGroups::Triangle& em = groups_.triangle_by_power(groups_.groups()[choice.group], choice.pick);
+  float u = s.u;  // chooses the triangle, then places the point in it (triangle_by_power)
+  const EmitterGroups::Triangle& em = groups_.triangle_by_power(groups_.groups()[choice.group], u);
   float b0, b1;
-  uniform_triangle(s.u, s.v, b0, b1);
+  uniform_triangle(u, s.v, b0, b1);
   const Vec3 a = scene_.vertex(em.tri, 0), b = scene_.vertex(em.tri, 1), c = scene_.vertex(em.tri, 2);
   const Vec3 q = a * b0 + b * b1 + c * (1 - b0 - b1);
   const Vec3 to_light = q - p;
@@ -185,9 +186,10 @@ Lights::DirectionSample Lights::area_direction(Vec3 p, Vec3 n, Vec3 ng, const Li
     d.wi = Frame(to_center / d.distance).to_world(uniform_cone_from_height(s.u, s.v, one_minus_cos_max));
     d.pdf = choice.probability / (2 * kPi * one_minus_cos_max);
   } else {
-    const EmitterGroups::Triangle& em = groups_.triangle_by_power(g, choice.pick);
+    float u = s.u;  // as in triangle_irradiance
+    const EmitterGroups::Triangle& em = groups_.triangle_by_power(g, u);
     float b0, b1;
-    uniform_triangle(s.u, s.v, b0, b1);
+    uniform_triangle(u, s.v, b0, b1);
     d.tri = em.tri;
     d.origin = scene_.vertex(em.tri, 0) * b0 + scene_.vertex(em.tri, 1) * b1 + scene_.vertex(em.tri, 2) * (1 - b0 - b1);
     const Vec3 to_light = d.origin - p;

@@ -32,7 +32,8 @@
 namespace icr {
 
 // Three unit-interval numbers for one light sample: (u, v) stratified over the unit square,
-// `pick` chooses an emitter triangle.
+// which place the point on the chosen group (u also choosing its triangle:
+// EmitterGroups::triangle_by_power), and `pick`, which chooses the emitter group.
 struct LightSample {
   float u, v, pick;
 };
