@@ -4,7 +4,8 @@
  * uniform per pixel), and renders in which a flat region stops early, edges take more samples
  * and the image mean stays within 0.5% of the fixed-spp image, dark flat regions take more
  * samples than bright ones (the error is judged on screen, in sRGB) and their sRGB error falls
- * below that of the same samples spread evenly, and in which --seed changes the samples.
+ * below that of the same samples spread evenly (fewer, in fact: the mean rounded down), and in
+ * which --seed changes the samples.
  */
 #include <cmath>
 
@@ -189,6 +190,13 @@ AdaptiveRender render_cornell(float noise_threshold, uint32_t seed = 0, bool det
   return out;
 }
 
+// The larger of the luminance differences across pixel (x, y) of `film` (its neighbours left and
+// right, above and below; (x, y) not on the border): what tells edges from flat regions.
+float luminance_step(const Film& film, int x, int y) {
+  return std::max(std::fabs(luminance(film.at(x + 1, y)) - luminance(film.at(x - 1, y))),
+                  std::fabs(luminance(film.at(x, y + 1)) - luminance(film.at(x, y - 1))));
+}
+
 TEST(AdaptiveRender, TheSeedScramblesThePixelsSequences) {
   // Direct light only, deterministic: the same seed gives the same pixels, and another seed
   // other samples wherever the light reaches (about half the image). The progressive sequences
@@ -221,8 +229,7 @@ TEST(AdaptiveRender, FlatRegionsStopEarlyEdgesTakeMoreAndTheMeanHolds) {
   for (int y = 1; y + 1 < h; ++y)
     for (int x = 1; x + 1 < w; ++x) {
       const float l = luminance(fixed.film.at(x, y));
-      const float step = std::max(std::fabs(luminance(fixed.film.at(x + 1, y)) - luminance(fixed.film.at(x - 1, y))),
-                                  std::fabs(luminance(fixed.film.at(x, y + 1)) - luminance(fixed.film.at(x, y - 1))));
+      const float step = luminance_step(fixed.film, x, y);
       const double n = adaptive.samples[size_t(y) * size_t(w) + size_t(x)];
       if (step > 0.5f * std::max(l, 0.05f)) {
         edge_samples += n;
@@ -254,8 +261,7 @@ TEST(AdaptiveRender, DarkFlatRegionsTakeMoreSamplesThanBrightOnesAndTheMeanHolds
   for (int y = 1; y + 1 < h; ++y)
     for (int x = 1; x + 1 < w; ++x) {
       const float l = luminance(truth.film.at(x, y));
-      const float step = std::max(std::fabs(luminance(truth.film.at(x + 1, y)) - luminance(truth.film.at(x - 1, y))),
-                                  std::fabs(luminance(truth.film.at(x, y + 1)) - luminance(truth.film.at(x, y - 1))));
+      const float step = luminance_step(truth.film, x, y);
       if (step > 0.1f * std::max(l, 0.01f)) continue;  // not flat
       const double n = adaptive.samples[size_t(y) * size_t(w) + size_t(x)];
       if (l < 0.02f && l > 0.002f) {
@@ -272,6 +278,23 @@ TEST(AdaptiveRender, DarkFlatRegionsTakeMoreSamplesThanBrightOnesAndTheMeanHolds
       << "dark " << dark_samples / darks << " samples, bright " << bright_samples / brights;
   const Vec3 a = truth.film.mean(), b = adaptive.film.mean();
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(b[c], a[c], 0.005 * a[c]) << "channel " << c;
+
+  // The same count of samples spread evenly (every pixel the adaptive render's mean, rounded
+  // down: fewer in all, so the comparison favours it): the dark flat pixels' error on screen is
+  // larger than the adaptive render's.
+  const int even_spp = int(double(adaptive.stats.totals.camera_samples) / double(w * h));
+  const AdaptiveRender even = render_cornell(0, 0, false, GiMode::ic, even_spp);
+  double adaptive_error = 0, even_error = 0;
+  for (int y = 1; y + 1 < h; ++y)
+    for (int x = 1; x + 1 < w; ++x) {
+      const float l = luminance(truth.film.at(x, y));
+      if (luminance_step(truth.film, x, y) > 0.1f * std::max(l, 0.01f) || !(l < 0.02f && l > 0.002f)) continue;
+      const double shown = linear_to_srgb(l);
+      adaptive_error += std::pow(linear_to_srgb(luminance(adaptive.film.at(x, y))) - shown, 2);
+      even_error += std::pow(linear_to_srgb(luminance(even.film.at(x, y))) - shown, 2);
+    }
+  EXPECT_LT(adaptive_error, even_error) << "dark flat pixels' sRGB RMSE: adaptive " << std::sqrt(adaptive_error / darks)
+                                        << ", " << even_spp << " spp everywhere " << std::sqrt(even_error / darks);
 }
 
 }  // namespace
