@@ -106,6 +106,15 @@ TEST(HessianRadius, NothingSeenGivesNoLimit) {
   EXPECT_GE(hessian_radius(hemisphere(1, 1, miss)), 1e29f);
 }
 
+TEST(HessianRadius, AllDarkGivesTheHarmonicMeanDistance) {
+  // Every stratum hits a black surface: near ones (0.05) on one half, far ones (2) on the other.
+  // The relative bound is 0 there; the radius must still be the hits' harmonic mean (about 0.095),
+  // not the unlimited radius of a record that sees nothing (it then covered its lit neighbours).
+  auto dark = [](int, int k, float& d, float& L) { d = k % 2 ? 2.0f : 0.05f, L = 0; };
+  const float harmonic = 2.0f / (1 / 2.0f + 1 / 0.05f);
+  EXPECT_NEAR(hessian_radius(hemisphere(1, 1, dark)), harmonic, 0.02f * harmonic);
+}
+
 TEST(HessianRadius, ABlackOccluderCountsAtItsEdges) {
   // A bright wall at distance 10, and a black occluder at 1 covering a patch of the sky.
   const float open = hessian_radius(hemisphere(10, 1));

@@ -78,7 +78,14 @@ Sym2 relative_curvature_bound(const HemisphereSamples& s) {
 
 float hessian_radius(const HemisphereSamples& s) {
   const double lambda = relative_curvature_bound(s).largest_eigenvalue();
-  return lambda > 0 ? float(std::sqrt(kSplitSphereCurvature / lambda)) : 1e30f;
+  if (lambda > 0) return float(std::sqrt(kSplitSphereCurvature / lambda));
+  // No light came back from any stratum: the bound, relative to an irradiance of 0, says
+  // nothing, yet light may lie just beyond the occluders (a point in a gap or a corner, whose
+  // neighbours on the same plane are lit). The harmonic-mean distance bounds it as Ward's does.
+  double inverse_distance_sum = 0;
+  for (const float d : s.distance)
+    if (std::isfinite(d) && d > 0) inverse_distance_sum += 1.0 / double(d);
+  return inverse_distance_sum > 0 ? float(double(s.distance.size()) / inverse_distance_sum) : 1e30f;
 }
 
 }  // namespace icr

@@ -53,8 +53,11 @@ Sym2 patch_curvature_magnitude(float sin2, float phi);
 // Zero when no stratum hit anything or every radiance is 0.
 Sym2 relative_curvature_bound(const HemisphereSamples& samples);
 
-// The record's radius R from that bound (1e30 where the bound is 0, as Ward's for a record that
-// sees nothing).
+// The record's radius R from that bound. Where it is 0: a record whose every stratum brought
+// radiance 0 takes the harmonic-mean distance of its hits (Ward's R: a dark record in a gap
+// would otherwise reach as far as the image allows, over its lit neighbours on the same
+// plane; the classroom's 2% of such records made its largest blotches), and one that hit
+// nothing 1e30, as Ward's.
 float hessian_radius(const HemisphereSamples& samples);
 
 }  // namespace icr
