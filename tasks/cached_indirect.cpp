@@ -118,6 +118,7 @@ Vec3 cached_indirect(const PassContext& pass, const SurfacePoint& sp, uint32_t l
     ++stats.interpolated;
     return e;
   }
+  if (!pass.new_records) return Vec3(0);  // a preview: only what the cache already holds
   const auto record_start = Clock::now();
   // Deeper bounces: a record's hemisphere hits take their own indirect light from the cache.
   const DeeperIndirect deeper = [&pass](const SurfacePoint& hit, uint32_t deeper_level) {

@@ -36,6 +36,9 @@ struct PassContext {
   TileRecords* tile_records = nullptr;     // deterministic pass: this tile's records; null: free mode
   SampleCounts* samples_taken = nullptr;  // camera samples of each pixel (row-major); null: not kept
   const std::atomic<bool>* cancel = nullptr;  // set: the remaining tiles are skipped; null: never
+  // false: the cache is read only, and a lookup that finds no record gives no indirect light
+  // (the viewer's preview: direct light plus what the cache already holds).
+  bool new_records = true;
 
   // The overture pass before this (final) pass: cache work at every stride-th pixel, no film,
   // no progress display.

@@ -7,6 +7,7 @@
  * renders, and SIGTERM stopping it within a second with no file left behind.
  */
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -27,7 +28,7 @@ using namespace std::chrono_literals;
 namespace icr::test {
 namespace {
 
-constexpr int kPasses = 2;  // the viewer's passes (view/view_session.h)
+constexpr int kPasses = 3;  // the viewer's passes (view/view_session.h): preview, priming, full
 
 // The PNG's width and height from its IHDR chunk; {0, 0} when it is not a PNG.
 std::pair<int, int> png_size(const std::string& png) {
@@ -119,6 +120,11 @@ TEST_F(ViewContract, StateAndImageOfTheFirstView) {
   EXPECT_EQ(s["spp"], 4);
   EXPECT_GT(s["records"].get<int>(), 100);
   EXPECT_EQ(s["records_reused"], 0);
+  // The preview (a quarter of the pixels, direct light and the cache's records, of which there
+  // are none yet), the priming pass (half of a small image) and full resolution.
+  EXPECT_EQ(s["pass_sizes"], (json{{75, 50}, {75, 50}, {150, 100}})) << s.dump();
+  EXPECT_EQ(s["pass_records"][0], 0) << "the preview adds no record";
+  EXPECT_GT(s["pass_records"][1].get<int>(), 0) << "the priming pass does";
   EXPECT_GT(s["render_s"].get<double>(), 0.0);
   EXPECT_EQ(s["can_save"], true);
   const std::string png = image();
@@ -176,6 +182,44 @@ TEST_F(ViewContract, AMoveChangesTheImageAndReusesRecords) {
   const std::string new_image = image();
   EXPECT_EQ(png_size(new_image), std::make_pair(150, 100));
   EXPECT_NE(new_image, old_image);
+}
+
+TEST_F(ViewContract, AMovedViewsPreviewReadsTheCacheAndAddsNothing) {
+  wait_for(kPasses, state()["camera"]["eye"]);
+  ASSERT_EQ(client_->Post("/camera", R"({"eye": [200, 250, -820]})", "application/json")->status, 200);
+  const json s = wait_for(kPasses, json{200.0, 250.0, -820.0});
+  ASSERT_EQ(s["pass_sizes"].size(), size_t(kPasses)) << s.dump();
+  EXPECT_EQ(s["pass_sizes"][0], (json{75, 50})) << s.dump();
+  EXPECT_GT(s["records_reused"].get<int>(), 0);
+  EXPECT_EQ(s["pass_records"][0], s["records_reused"]) << "the preview only reads the cache: " << s.dump();
+}
+
+// 90 degrees in 9 steps of the eye circling the view axis (perf/viewer's circle, the
+// cornell-orbit path) from an empty cache: every view starts from the records the views before
+// it left, and the orbit ends with at most 1.5x the records of its first view (issue 31).
+TEST_F(ViewContract, AnOrbitReusesTheRecordsOfTheViewsBefore) {
+  // Two bounce changes: the second clears the cache whatever the first found.
+  ASSERT_EQ(client_->Post("/settings", R"({"bounces": 2})", "application/json")->status, 200);
+  ASSERT_EQ(client_->Post("/settings", R"({"bounces": 1})", "application/json")->status, 200);
+  json first, previous;
+  for (int k = 0; k <= 9; ++k) {
+    const double a = 10.0 * k * 3.14159265358979 / 180.0;
+    // Whole numbers: the state gives back exactly what was posted.
+    const json eye = {278.0 + std::round(150.0 * std::cos(a)), 273.0 + std::round(150.0 * std::sin(a)), -800.0};
+    const json camera = {{"eye", eye}, {"look_at", {278.0, 273.0, 280.0}}};
+    ASSERT_EQ(client_->Post("/camera", camera.dump(), "application/json")->status, 200);
+    const json s = wait_for(kPasses, eye);
+    ASSERT_EQ(s["pass"], kPasses) << k << ": " << s.dump();
+    if (k == 0) {
+      EXPECT_EQ(s["records_reused"], 0) << "the cache was cleared";
+      first = s;
+    } else {
+      EXPECT_EQ(s["records_reused"], previous["records"]) << k;
+    }
+    previous = s;
+  }
+  EXPECT_LE(previous["records"].get<double>(), 1.5 * first["records"].get<double>())
+      << first["records"] << " -> " << previous["records"];
 }
 
 TEST_F(ViewContract, LatestCameraWins) {

@@ -75,6 +75,7 @@ Film Renderer::render_frame_in_arena(RenderStats& stats) {
   samples_taken_.assign(film.pixels.size(), 0);
   final_pass.samples_taken = &samples_taken_;
   final_pass.cancel = cancel_;
+  final_pass.new_records = new_records_;
 
   const bool overture = cache_ && settings.overture && settings.bounces > 0;
   const auto start = Clock::now();

@@ -48,6 +48,9 @@ class Renderer {
   // While the flag is set, a frame skips its remaining tiles and returns what it has (the
   // viewer's camera moves); null: frames always finish.
   void set_cancel(const std::atomic<bool>* cancel) { cancel_ = cancel; }
+  // false: the next frames read the cache but add no record to it; where no record is valid
+  // they have no indirect light (the viewer's preview pass). Default true.
+  void set_new_records(bool on) { new_records_ = on; }
   IrradianceCache* cache() { return cache_.get(); }
   const Accel& accel() const { return *accel_; }
   // While set, every ray of the renders is also logged (--record-rays; perf/raylimit).
@@ -75,6 +78,7 @@ class Renderer {
   double accel_seconds_ = 0;
   SampleCounts samples_taken_;
   const std::atomic<bool>* cancel_ = nullptr;
+  bool new_records_ = true;
 };
 
 }  // namespace icr

@@ -17,8 +17,18 @@ namespace {
 
 using json = nlohmann::json;
 
-// The first pass's resolution divisor: a quarter of the image, a half of a small one.
-int first_pass_divisor(const CameraDesc& camera) { return camera.width >= 320 ? 4 : camera.width >= 80 ? 2 : 1; }
+// The preview's resolution divisor (per side): half, a quarter of the pixels.
+int preview_divisor(const CameraDesc& camera) { return camera.width >= 80 ? 2 : 1; }
+// The priming pass's: a quarter (a sixteenth of the pixels, as icrender render's overture
+// samples every 4th pixel of every 4th row), a half of a small image.
+int priming_divisor(const CameraDesc& camera) { return camera.width >= 320 ? 4 : camera.width >= 80 ? 2 : 1; }
+
+// The camera at 1/d of the resolution per side.
+CameraDesc reduced(CameraDesc camera, int d) {
+  camera.width = std::max(1, camera.width / d);
+  camera.height = std::max(1, camera.height / d);
+  return camera;
+}
 
 const char* gi_name(GiMode gi) { return gi == GiMode::none ? "none" : gi == GiMode::ic ? "ic" : "path"; }
 
@@ -175,6 +185,8 @@ json ViewSession::state() const {
             {"render_s", latest_ ? latest_->render_s : 0.0},
             {"view_s", latest_ ? latest_->view_s : 0.0},
             {"pass_render_s", pass_seconds_},
+            {"pass_sizes", pass_sizes_},
+            {"pass_records", pass_records_},
             {"lookups", latest_ ? latest_->lookups : 0},
             {"records", records_},
             {"records_reused", records_at_view_},
@@ -195,25 +207,33 @@ json ViewSession::state() const {
 
 std::string ViewSession::records_json(size_t limit) const {
   std::lock_guard lock(mutex_);
-  const size_t count = record_dots_.size() / 4;
+  std::vector<const Record*> hits;  // camera-hit records
+  for (const Record& r : records_made_)
+    if (r.level == 0) hits.push_back(&r);
+  const size_t count = hits.size();
   const size_t step = std::max<size_t>(1, (count + limit - 1) / std::max<size_t>(1, limit));
   json records = json::array();
   for (size_t i = 0; i < count; i += step)
-    records.push_back({record_dots_[4 * i], record_dots_[4 * i + 1], record_dots_[4 * i + 2], record_dots_[4 * i + 3]});
+    records.push_back({hits[i]->position.x, hits[i]->position.y, hits[i]->position.z, hits[i]->radius});
   return json{{"accuracy", accuracy_}, {"count", count}, {"records", records}}.dump();
+}
+
+std::vector<Record> ViewSession::records() const {
+  std::lock_guard lock(mutex_);
+  return records_made_;
 }
 
 ViewSession::Pass ViewSession::pass_setup(int pass, const CameraDesc& camera, const RenderSettings& settings) const {
   Pass p{camera, settings};
-  p.settings.overture = false;  // the first pass primes the cache, as the overture would
-  if (pass == 1) {
-    const int d = first_pass_divisor(camera);
-    p.camera.width = std::max(1, camera.width / d);
-    p.camera.height = std::max(1, camera.height / d);
+  p.settings.overture = false;  // the priming pass does the overture's work
+  if (pass == kPreviewPass || pass == kPrimingPass) {
+    const int d = pass == kPreviewPass ? preview_divisor(camera) : priming_divisor(camera);
+    p.camera = reduced(camera, d);
     p.settings.samples_per_pixel() = 1;
     p.settings.noise_threshold = 0;
     p.settings.min_spacing_px = settings.min_spacing_px / float(d);  // the same world-space clamps
     p.settings.max_spacing_px = settings.max_spacing_px / float(d);
+    p.new_records = pass != kPreviewPass;
   } else if (pass > kPasses) {
     p.settings.gi = GiMode::none;  // direct light alone: the last pass minus it is the indirect part
   }
@@ -241,6 +261,8 @@ void ViewSession::run() {
         rebuild_ = false;
         records_at_view_ = rebuild ? 0 : records_;
         pass_seconds_.clear();
+        pass_sizes_.clear();
+        pass_records_.clear();
         ++views_;
       }
       // Reset under the lock: a request after this point sets it again and bumps view_seq_.
@@ -259,11 +281,12 @@ void ViewSession::run() {
       renderer_->set_cancel(&cancel_);
       std::lock_guard lock(mutex_);
       records_ = 0;
-      record_dots_.clear();
+      records_made_.clear();
       accuracy_ = settings.accuracy_in_use();
     }
     renderer_->set_camera(pass.camera);
     renderer_->set_sampling(pass.settings);
+    renderer_->set_new_records(pass.new_records);
     RenderStats stats;
     Film film = renderer_->render_frame(stats);
     if (index > kPasses) {  // the direct-only pass
@@ -286,20 +309,18 @@ void ViewSession::run() {
 
 void ViewSession::snapshot_records() {
   IrradianceCache* cache = renderer_->cache();
-  std::vector<float> dots;
-  uint64_t count = 0;
+  std::vector<std::pair<uint32_t, Record>> by_id;
   if (cache) {
     const Octree& tree = cache->global();
-    tree.for_each_record([&](uint32_t id) {
-      const Record r = tree.record(id);
-      ++count;
-      if (r.level != 0) return;
-      dots.insert(dots.end(), {r.position.x, r.position.y, r.position.z, r.radius});
-    });
+    tree.for_each_record([&](uint32_t id) { by_id.emplace_back(id, tree.record(id)); });
   }
+  std::sort(by_id.begin(), by_id.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<Record> records;
+  records.reserve(by_id.size());
+  for (const auto& [id, r] : by_id) records.push_back(r);
   std::lock_guard lock(mutex_);
-  records_ = count;
-  record_dots_ = std::move(dots);
+  records_ = records.size();
+  records_made_ = std::move(records);
 }
 
 std::string ViewSession::indirect_png() {
@@ -343,6 +364,8 @@ bool ViewSession::publish(const Pass& pass, int index, Film film, const RenderSt
     if (view != view_seq_) return false;  // a request came while the image was encoded
     image->view_s = seconds_since(view_start_);
     pass_seconds_.push_back(image->render_s);
+    pass_sizes_.push_back({image->film->width, image->film->height});
+    pass_records_.push_back(records_);
     image->id = ++images_;
     latest_ = std::move(image);
   }

@@ -1,9 +1,12 @@
 /*
  * view_session.h: the viewer's renders. One thread owns a Renderer (and so one irradiance
  * cache) and renders the current view in progressive passes:
- *   pass 1  a quarter of the resolution (half below 320 pixels wide), 1 sample per pixel, the
- *           radius clamps scaled so that its records are those of a full-resolution overture;
- *   pass 2  full resolution, up to 4 samples per pixel;
+ *   pass 1  the preview: half the resolution (a quarter of the pixels), 1 sample per pixel, direct
+ *           light plus the indirect light of the records the cache already holds (none are made:
+ *           the first view's preview is direct light alone, a moved view's mostly complete);
+ *   pass 2  the priming pass: a quarter of the resolution (half below 320 pixels wide), 1 sample
+ *           per pixel, making the records that icrender render's overture would (its radius
+ *           clamps scaled so that they are the same in world space);
  *   pass 3  full resolution at the settings' samples and noise threshold (icrender render's
  *           final pass over a primed cache).
  * and, once the page asked for the indirect overlay, a direct-only pass (gi none, the cache
@@ -17,6 +20,7 @@
  * Every method is thread-safe; the HTTP threads call them.
  */
 #pragma once
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -53,7 +57,7 @@ struct ViewImage {
 
 class ViewSession {
  public:
-  static constexpr int kPasses = 2;
+  static constexpr int kPreviewPass = 1, kPrimingPass = 2, kPasses = 3;
   ViewSession(const Scene& scene, const SceneDesc& desc, const RenderOptions& options);
   ~ViewSession();  // stop()
   void start();
@@ -77,6 +81,9 @@ class ViewSession {
   // Camera-hit records of the cache after the latest pass as JSON {"accuracy": a, "records":
   // [[x, y, z, radius], ...]}, at most `limit` of them (evenly thinned).
   std::string records_json(size_t limit) const;
+  // Every record of the cache after the latest pass, in the order they were made (so those a
+  // view added follow those it found): perf/view_reuse classifies them.
+  std::vector<Record> records() const;
   // The indirect part of the latest image (pass 2 minus a direct-only pass) as an sRGB PNG, or
   // empty while it is not there yet; asking starts its pass (and those of later views).
   std::string indirect_png();
@@ -85,6 +92,7 @@ class ViewSession {
   struct Pass {
     CameraDesc camera;
     RenderSettings settings;
+    bool new_records = true;  // false: the cache is only read (Renderer::set_new_records)
   };
   void run();
   Pass pass_setup(int pass, const CameraDesc& camera, const RenderSettings& settings) const;
@@ -113,11 +121,13 @@ class ViewSession {
   int pass_in_flight_ = 0;
   uint64_t records_ = 0, records_at_view_ = 0, views_ = 0;
   std::chrono::steady_clock::time_point view_start_;
-  std::vector<float> record_dots_;  // x, y, z, radius per camera-hit record
-  std::vector<double> pass_seconds_;
+  std::vector<Record> records_made_;  // the cache's records after the latest pass, by id
+  std::vector<double> pass_seconds_;           // render_s of the current view's finished passes
+  std::vector<std::array<int, 2>> pass_sizes_;  // their image sizes
+  std::vector<uint64_t> pass_records_;          // the cache's records after each
   bool indirect_wanted_ = false;
   std::string indirect_png_;
-  uint64_t indirect_for_ = 0;  // the image id indirect_png_ belongs to  // render_s of the current view's finished passes
+  uint64_t indirect_for_ = 0;  // the image id indirect_png_ belongs to
   float accuracy_ = 0;
   // Set by a request to end the pass in flight. Relaxed everywhere: it only stops work early;
   // what the render thread then reads (the new camera) is guarded by mutex_.
