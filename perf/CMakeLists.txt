@@ -15,3 +15,7 @@ target_link_libraries(icrender-lockstep PRIVATE icrender_core CLI11::CLI11 icr_m
 # The ray-casting limit of a render's own rays (perf/raylimit).
 add_executable(icrender-raylimit raylimit.cpp)
 target_link_libraries(icrender-raylimit PRIVATE icrender_core CLI11::CLI11 icr_malloc)
+
+# Where a sequence of viewer views adds records: newly visible surfaces or made again (perf/viewer).
+add_executable(icrender-view-reuse view_reuse.cpp)
+target_link_libraries(icrender-view-reuse PRIVATE icrender_core icr_view CLI11::CLI11 icr_malloc)
