@@ -138,7 +138,10 @@ TEST_F(ViewContract, SceneJsonHoldsTheCurrentCamera) {
   const json scene = json::parse(r->body, nullptr, false);
   ASSERT_TRUE(scene.is_object());
   EXPECT_EQ(scene["camera"]["eye"], state()["camera"]["eye"]);
-  EXPECT_TRUE(fs::exists(scene["meshes"][0]["file"].get<std::string>()));
+  // Relative to the scene file's folder: the file loads when saved there, and moves with its meshes.
+  const fs::path mesh = scene["meshes"][0]["file"].get<std::string>();
+  EXPECT_TRUE(mesh.is_relative()) << mesh;
+  EXPECT_TRUE(fs::exists(source_dir() / "scenes" / mesh)) << mesh;
 }
 
 TEST_F(ViewContract, BadCamerasAnswer400NamingTheField) {

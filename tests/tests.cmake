@@ -53,6 +53,8 @@ if(NOT (ICRENDER_TSAN OR ICRENDER_ASAN OR ICRENDER_FUZZ) AND NOT CMAKE_BUILD_TYP
   set_tests_properties(install PROPERTIES LABELS "image;install" RUN_SERIAL ON TIMEOUT 300
                        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()
+icr_test(test_scene_export LABELS unit view TIMEOUT 30)
+target_link_libraries(test_scene_export PRIVATE icr_view)
 icr_test(test_view_contract LABELS image cli view TIMEOUT 120)
 target_link_libraries(test_view_contract PRIVATE PkgConfig::HTTPLIB)
 add_test(NAME test_view_browser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/run.sh $<TARGET_FILE:icrender>

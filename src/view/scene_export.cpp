@@ -11,6 +11,27 @@
 namespace icr::view {
 
 using json = nlohmann::ordered_json;
+namespace fs = std::filesystem;
+
+namespace {
+
+// The path with symbolic links resolved, as the kernel follows a relative path's ".." (through
+// the link's target); the absolute path where that fails.
+fs::path physical(const fs::path& p) {
+  std::error_code ec;
+  fs::path c = fs::canonical(p, ec);
+  return ec ? fs::absolute(p).lexically_normal() : c;
+}
+
+}  // namespace
+
+std::string mesh_reference(const fs::path& resolved, const std::string& written, const fs::path& scene_dir) {
+  const fs::path mesh = physical(resolved);
+  const fs::path relative = mesh.lexically_relative(physical(scene_dir.empty() ? fs::path(".") : scene_dir));
+  const bool inside = !relative.empty() && *relative.begin() != "..";
+  if (relative.empty() || (fs::path(written).is_absolute() && !inside)) return mesh.string();
+  return relative.generic_string();
+}
 
 SceneExport::SceneExport(const SceneDesc& desc) : desc_(desc) {
   std::ifstream in(desc.file, std::ios::binary);
@@ -30,8 +51,12 @@ std::string SceneExport::with(const CameraDesc& c, const RenderSettings& s) cons
   camera["width"] = desc_.camera.width;
   camera["height"] = desc_.camera.height;
   if (root.contains("meshes") && root["meshes"].is_array())
-    for (size_t i = 0; i < root["meshes"].size() && i < desc_.meshes.size(); ++i)
-      if (root["meshes"][i].is_object()) root["meshes"][i]["file"] = desc_.meshes[i].path.string();
+    for (size_t i = 0; i < root["meshes"].size() && i < desc_.meshes.size(); ++i) {
+      json& mesh = root["meshes"][i];
+      if (!mesh.is_object()) continue;
+      const std::string written = mesh.contains("file") && mesh["file"].is_string() ? mesh["file"].get<std::string>() : "";
+      mesh["file"] = mesh_reference(desc_.meshes[i].path, written, desc_.file.parent_path());
+    }
   const RenderSettings& loaded = desc_.render;
   if (s.gi != loaded.gi || s.bounces != loaded.bounces || s.accuracy_in_use() != loaded.accuracy_in_use() ||
       s.noise_threshold != loaded.noise_threshold) {
