@@ -17,11 +17,16 @@ namespace {
 
 using json = nlohmann::json;
 
-// The preview's resolution divisor (per side): half, a quarter of the pixels.
-int preview_divisor(const CameraDesc& camera) { return camera.width >= 80 ? 2 : 1; }
-// The priming pass's: a quarter (a sixteenth of the pixels, as icrender render's overture
-// samples every 4th pixel of every 4th row), a half of a small image.
+// The priming pass's resolution divisor (per side): a quarter (a sixteenth of the pixels, as
+// icrender render's overture samples every 4th pixel of every 4th row), a half of a small image.
 int priming_divisor(const CameraDesc& camera) { return camera.width >= 320 ? 4 : camera.width >= 80 ? 2 : 1; }
+// The preview's: half (a quarter of the pixels) over an empty cache, where it is direct light
+// alone and costs little; once the cache holds records every pixel looks them up, which at half
+// the resolution takes about as long as the move's whole latency budget on 2 loaded cores, so
+// then the priming pass's.
+int preview_divisor(const CameraDesc& camera, bool cache_empty) {
+  return cache_empty ? (camera.width >= 80 ? 2 : 1) : priming_divisor(camera);
+}
 
 // The camera at 1/d of the resolution per side.
 CameraDesc reduced(CameraDesc camera, int d) {
@@ -223,11 +228,12 @@ std::vector<Record> ViewSession::records() const {
   return records_made_;
 }
 
-ViewSession::Pass ViewSession::pass_setup(int pass, const CameraDesc& camera, const RenderSettings& settings) const {
+ViewSession::Pass ViewSession::pass_setup(int pass, const CameraDesc& camera, const RenderSettings& settings,
+                                          bool cache_empty) const {
   Pass p{camera, settings};
   p.settings.overture = false;  // the priming pass does the overture's work
   if (pass == kPreviewPass || pass == kPrimingPass) {
-    const int d = pass == kPreviewPass ? preview_divisor(camera) : priming_divisor(camera);
+    const int d = pass == kPreviewPass ? preview_divisor(camera, cache_empty) : priming_divisor(camera);
     p.camera = reduced(camera, d);
     p.settings.samples_per_pixel() = 1;
     p.settings.noise_threshold = 0;
@@ -269,7 +275,7 @@ void ViewSession::run() {
       cancel_.store(false, std::memory_order_relaxed);  // relaxed: see the member's comment
       index = next_pass;
       settings = settings_;
-      pass = pass_setup(index, camera_, settings_);
+      pass = pass_setup(index, camera_, settings_, rebuild || records_ == 0);
       rendering_ = true;
       pass_in_flight_ = index;
     }

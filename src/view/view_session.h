@@ -1,9 +1,10 @@
 /*
  * view_session.h: the viewer's renders. One thread owns a Renderer (and so one irradiance
  * cache) and renders the current view in progressive passes:
- *   pass 1  the preview: half the resolution (a quarter of the pixels), 1 sample per pixel, direct
- *           light plus the indirect light of the records the cache already holds (none are made:
- *           the first view's preview is direct light alone, a moved view's mostly complete);
+ *   pass 1  the preview: 1 sample per pixel, direct light plus the indirect light of the records
+ *           the cache already holds (none are made), at half the resolution (a quarter of the
+ *           pixels) over an empty cache (the first view: direct light alone), else at the
+ *           priming pass's (a moved view: mostly complete, and every pixel looks records up);
  *   pass 2  the priming pass: a quarter of the resolution (half below 320 pixels wide), 1 sample
  *           per pixel, making the records that icrender render's overture would (its radius
  *           clamps scaled so that they are the same in world space);
@@ -95,7 +96,8 @@ class ViewSession {
     bool new_records = true;  // false: the cache is only read (Renderer::set_new_records)
   };
   void run();
-  Pass pass_setup(int pass, const CameraDesc& camera, const RenderSettings& settings) const;
+  // `cache_empty`: the pass starts from a cache without records.
+  Pass pass_setup(int pass, const CameraDesc& camera, const RenderSettings& settings, bool cache_empty) const;
   // Makes the pass's image the latest unless a newer request came; false then.
   bool publish(const Pass& pass, int index, Film film, const RenderStats& stats, uint64_t view);
   void snapshot_records();
