@@ -11,7 +11,8 @@
  *   pass 3  full resolution at the settings' samples and noise threshold (icrender render's
  *           final pass over a primed cache).
  * and, once the page asked for the indirect overlay, a direct-only pass (gi none, the cache
- * untouched) whose difference from pass 2 is the indirect part alone. Then it waits. A camera or settings request cancels the pass in flight between tiles
+ * untouched) whose difference from pass 3 is the indirect part alone. Then it waits. A camera or
+ * settings request cancels the pass in flight between tiles
  * (Renderer::set_cancel) and starts again at pass 1; the latest request wins. Records are world
  * space, so the cache lives on across camera moves; a change of gi, bounces or accuracy needs a
  * new cache, and the session makes one (saying so in the answer and in the state).
@@ -85,7 +86,7 @@ class ViewSession {
   // Every record of the cache after the latest pass, in the order they were made (so those a
   // view added follow those it found): perf/view_reuse classifies them.
   std::vector<Record> records() const;
-  // The indirect part of the latest image (pass 2 minus a direct-only pass) as an sRGB PNG, or
+  // The indirect part of the latest image (the last pass minus a direct-only pass) as an sRGB PNG, or
   // empty while it is not there yet; asking starts its pass (and those of later views).
   std::string indirect_png();
 
