@@ -39,7 +39,9 @@ class ShadingScene {
     }
     return s;
   }
-  Record record_at(Vec3 p, Vec3 n, int rays) const { return record_from_samples(gather(p, n, rays), Frame(n), p); }
+  Record record_at(Vec3 p, Vec3 n, int rays, uint32_t seed = 1234) const {
+    return record_from_samples(gather(p, n, rays, seed), Frame(n), p);
+  }
 
  private:
   SceneDesc desc_;
