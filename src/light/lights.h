@@ -74,7 +74,6 @@ class Lights {
   // one shadow ray per light the lobe gives weight to. A delta light has no pdf for a lobe's
   // ray to meet it by, so this is its whole contribution (no MIS weight).
   Vec3 point_reflected(const PhongLobe& lobe, Vec3 wo, Vec3 p, Vec3 n, Vec3 ng, RayCounts& counts) const;
-  bool has_point_lights() const { return !scene_.point_lights.empty(); }
   // Emitted radiance seen from direction `toward_viewer` off triangle `tri` (one-sided).
   Vec3 emitted(uint32_t tri, Vec3 toward_viewer) const;
 

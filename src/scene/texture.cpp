@@ -30,6 +30,31 @@ const std::array<float, 256>& code_table(bool srgb) {
   return tables[srgb ? 1 : 0];
 }
 
+// Texel index i of an axis of n texels under `wrap`.
+int wrapped(int i, int n, Wrap wrap) {
+  switch (wrap) {
+    case Wrap::repeat: return ((i % n) + n) % n;
+    case Wrap::clamp: return std::clamp(i, 0, n - 1);
+    case Wrap::mirror: {
+      const int k = ((i % (2 * n)) + 2 * n) % (2 * n);
+      return k < n ? k : 2 * n - 1 - k;
+    }
+  }
+  return 0;
+}
+
+// A coordinate reduced to one period of its wrap mode (repeat: [0, 1), mirror: [0, 2)), so
+// that far coordinates keep their fraction's digits and texel indices stay in int range.
+float reduced(float c, Wrap wrap) {
+  if (!std::isfinite(c)) return 0;
+  switch (wrap) {
+    case Wrap::repeat: return c - std::floor(c);
+    case Wrap::clamp: return std::clamp(c, 0.0f, 1.0f);
+    case Wrap::mirror: return c - 2 * std::floor(c / 2);
+  }
+  return 0;
+}
+
 }  // namespace
 
 Texture Texture::load(const std::filesystem::path& path, const std::string& referrer, Values values) {
@@ -125,50 +150,14 @@ Vec3 Texture::bilinear(float u, float v, Detail detail) const {
 Vec3 Texture::Level::bilinear(float u, float v) const {
   const float x = (u - std::floor(u)) * float(width) - 0.5f;
   const float y = (1.0f - (v - std::floor(v))) * float(height) - 0.5f;
-  const float fx = std::floor(x), fy = std::floor(y);
-  const float tx = x - fx, ty = y - fy;
-  auto wrap = [](int i, int n) { return ((i % n) + n) % n; };
-  const int x0 = wrap(int(fx), width), x1 = wrap(int(fx) + 1, width);
-  const int y0 = wrap(int(fy), height), y1 = wrap(int(fy) + 1, height);
-  return (texel(x0, y0) * (1 - tx) + texel(x1, y0) * tx) * (1 - ty) +
-         (texel(x0, y1) * (1 - tx) + texel(x1, y1) * tx) * ty;
+  return blend(x, y, Wrap::repeat, Wrap::repeat);
 }
-
-}  // namespace icr
-
-namespace icr {
-namespace {
-
-// Texel index i of an axis of n texels under `wrap`.
-int wrapped(int i, int n, Wrap wrap) {
-  switch (wrap) {
-    case Wrap::repeat: return ((i % n) + n) % n;
-    case Wrap::clamp: return std::clamp(i, 0, n - 1);
-    case Wrap::mirror: {
-      const int k = ((i % (2 * n)) + 2 * n) % (2 * n);
-      return k < n ? k : 2 * n - 1 - k;
-    }
-  }
-  return 0;
-}
-
-// A coordinate reduced to one period of its wrap mode (repeat: [0, 1), mirror: [0, 2)), so
-// that far coordinates keep their fraction's digits and texel indices stay in int range.
-float reduced(float c, Wrap wrap) {
-  if (!std::isfinite(c)) return 0;
-  switch (wrap) {
-    case Wrap::repeat: return c - std::floor(c);
-    case Wrap::clamp: return std::clamp(c, 0.0f, 1.0f);
-    case Wrap::mirror: return c - 2 * std::floor(c / 2);
-  }
-  return 0;
-}
-
-}  // namespace
 
 Vec3 Texture::Level::bilinear(float u, float v, Wrap wrap_u, Wrap wrap_v) const {
-  const float x = reduced(u, wrap_u) * float(width) - 0.5f;
-  const float y = reduced(v, wrap_v) * float(height) - 0.5f;
+  return blend(reduced(u, wrap_u) * float(width) - 0.5f, reduced(v, wrap_v) * float(height) - 0.5f, wrap_u, wrap_v);
+}
+
+Vec3 Texture::Level::blend(float x, float y, Wrap wrap_u, Wrap wrap_v) const {
   const float fx = std::floor(x), fy = std::floor(y);
   const float tx = x - fx, ty = y - fy;
   const int x0 = wrapped(int(fx), width, wrap_u), x1 = wrapped(int(fx) + 1, width, wrap_u);

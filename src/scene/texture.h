@@ -86,6 +86,8 @@ class Texture {
     }
     Vec3 bilinear(float u, float v) const;
     Vec3 bilinear(float u, float v, Wrap wrap_u, Wrap wrap_v) const;  // u, v in the image's convention (v down)
+    // The four texels around texel coordinates (x, y) (texel centres at +0.5), each axis wrapped.
+    Vec3 blend(float x, float y, Wrap wrap_u, Wrap wrap_v) const;
     Level box_filtered(int max_side) const;
   };
   Level full_, coarse_;
