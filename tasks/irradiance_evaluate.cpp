@@ -13,9 +13,10 @@ namespace icr {
 
 namespace {
 
-Record record_by_metric(const HemisphereSamples& samples, const SurfacePoint& sp, ErrorMetric metric) {
+Record record_by_metric(const PassContext& pass, const HemisphereSamples& samples, const SurfacePoint& sp) {
   Record r = record_from_samples(samples, Frame(sp.ns), sp.p);
-  if (metric == ErrorMetric::hessian) r.radius = hessian_radius(samples);
+  if (pass.shading.settings.error_metric == ErrorMetric::hessian)
+    r.radius = hessian_radius(samples, !pass.shading.scene.material(sp.tri).faint_diffuse());
   return r;
 }
 
@@ -32,7 +33,7 @@ Record evaluate_irradiance(const PassContext& pass, const SurfacePoint& sp, uint
     gather_hemisphere_rows(pass.shading, sp, level, seed, 0, samples.layout.theta, deeper, samples, counts);
     refine_bright_strata(pass.shading, sp, level, seed, deeper, samples, counts);
     pass.stats->local().rays += counts;
-    return record_by_metric(samples, sp, settings.error_metric);
+    return record_by_metric(pass, samples, sp);
   }
   tbb::this_task_arena::isolate([&] {
     tbb::parallel_for(tbb::blocked_range<int>(0, samples.layout.theta, 4), [&](const tbb::blocked_range<int>& rows) {
@@ -45,7 +46,7 @@ Record evaluate_irradiance(const PassContext& pass, const SurfacePoint& sp, uint
   RayCounts counts;
   refine_bright_strata(pass.shading, sp, level, seed, deeper, samples, counts);
   pass.stats->local().rays += counts;
-  return record_by_metric(samples, sp, settings.error_metric);
+  return record_by_metric(pass, samples, sp);
 }
 
 }  // namespace icr

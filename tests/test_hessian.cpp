@@ -13,6 +13,7 @@
 #include <cmath>
 
 #include "gi/hessian.h"
+#include "scene/scene.h"
 #include "render_support.h"
 #include "shading_support.h"
 #include "support.h"
@@ -113,6 +114,27 @@ TEST(HessianRadius, AllDarkGivesTheHarmonicMeanDistance) {
   auto dark = [](int, int k, float& d, float& L) { d = k % 2 ? 2.0f : 0.05f, L = 0; };
   const float harmonic = 2.0f / (1 / 2.0f + 1 / 0.05f);
   EXPECT_NEAR(hessian_radius(hemisphere(1, 1, dark)), harmonic, 0.02f * harmonic);
+}
+
+TEST(HessianRadius, AllDarkOnAFaintDiffuseSurfaceGivesNoLimit) {
+  // The same dark hemisphere on a surface whose diffuse part is a remainder (limit_dark false):
+  // unlimited, as a record that sees nothing; a lit one keeps its bound either way.
+  auto dark = [](int, int k, float& d, float& L) { d = k % 2 ? 2.0f : 0.05f, L = 0; };
+  EXPECT_GE(hessian_radius(hemisphere(1, 1, dark), false), 1e29f);
+  EXPECT_NEAR(hessian_radius(hemisphere(2, 1), false), hessian_radius(hemisphere(2, 1)), 1e-6f);
+}
+
+TEST(FaintDiffuse, MirrorsAndGlassWithARemainderOfKd) {
+  Material m;  // diffuse, Kd 0.5
+  EXPECT_FALSE(m.faint_diffuse());
+  m.kd = Vec3(0.01f), m.ks = Vec3(0.95f), m.kind = SurfaceKind::mirror;  // CornellBox's leftSphere
+  EXPECT_TRUE(m.faint_diffuse());
+  m.kind = SurfaceKind::dielectric, m.ks = Vec3(0.3f), m.tf = Vec3(0.1f);  // the water
+  EXPECT_TRUE(m.faint_diffuse());
+  m.kd = Vec3(0.3f);  // glass with a real diffuse part
+  EXPECT_FALSE(m.faint_diffuse());
+  m.kd = Vec3(0.01f), m.kind = SurfaceKind::diffuse;  // a black glossy plastic: its diffuse term is what it shows
+  EXPECT_FALSE(m.faint_diffuse());
 }
 
 TEST(HessianRadius, ABlackOccluderCountsAtItsEdges) {

@@ -76,9 +76,10 @@ Sym2 relative_curvature_bound(const HemisphereSamples& s) {
   return Sym2{sum.xx / radiance_sum, sum.xy / radiance_sum, sum.yy / radiance_sum};
 }
 
-float hessian_radius(const HemisphereSamples& s) {
+float hessian_radius(const HemisphereSamples& s, bool limit_dark) {
   const double lambda = relative_curvature_bound(s).largest_eigenvalue();
   if (lambda > 0) return float(std::sqrt(kSplitSphereCurvature / lambda));
+  if (!limit_dark) return 1e30f;
   // No light came back from any stratum: the bound, relative to an irradiance of 0, says
   // nothing, yet light may lie just beyond the occluders (a point in a gap or a corner, whose
   // neighbours on the same plane are lit). The harmonic-mean distance bounds it as Ward's does.

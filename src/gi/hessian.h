@@ -57,7 +57,10 @@ Sym2 relative_curvature_bound(const HemisphereSamples& samples);
 // radiance 0 takes the harmonic-mean distance of its hits (Ward's R: a dark record in a gap
 // would otherwise reach as far as the image allows, over its lit neighbours on the same
 // plane; the classroom's 2% of such records made its largest blotches), and one that hit
-// nothing 1e30, as Ward's.
-float hessian_radius(const HemisphereSamples& samples);
+// nothing 1e30, as Ward's. `limit_dark` false keeps the all-dark record unlimited too: on a
+// surface whose diffuse part is a faint remainder (Material::faint_diffuse), the 0 it would
+// carry over lit neighbours shows as a few percent of their light, while the limit's spacing
+// multiplies the records where everything is dark (the glass spheres under the water).
+float hessian_radius(const HemisphereSamples& samples, bool limit_dark = true);
 
 }  // namespace icr

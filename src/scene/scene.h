@@ -4,6 +4,7 @@
  * per-corner normals and texture coordinates are kept where the OBJ has them.
  */
 #pragma once
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -44,6 +45,15 @@ struct Material {
   bool glossy() const { return kind == SurfaceKind::diffuse && max_component(ks) > 0; }
   bool specular() const { return kind != SurfaceKind::diffuse; }
   bool cutout() const { return alpha < 1 || alpha_texture >= 0; }
+  // A mirror or dielectric whose untextured diffuse albedo is under kFaintDiffuseShare of its
+  // reflectance or transmission (MTL's Kd 0.01 beside Ks 0.95): its pixels show the delta
+  // event's image, the diffuse term is a remainder.
+  bool faint_diffuse() const {
+    constexpr float kFaintDiffuseShare = 0.05f;
+    if (!specular() || kd_texture >= 0 || mr_texture >= 0) return false;
+    const float other = std::max(max_component(ks), kind == SurfaceKind::dielectric ? max_component(tf) : 0.0f);
+    return max_component(kd) <= kFaintDiffuseShare * other;
+  }
 };
 
 // A point or spot light (glTF's KHR_lights_punctual): a delta light, reached by shadow rays only.
