@@ -7,7 +7,8 @@
  *   E = L / 2 * sum_i angle(v_i, v_i+1) * (n . unit(v_i x v_i+1)),  v_i = P_i - p.
  * Over 400 records (seeds) at 256 first rays: the refined estimate's mean lies within 4 of its
  * standard errors of E (unbiased), and its RMSE at its mean ray count (first rays plus added)
- * is below uniform sampling's with 1.5 times those rays.
+ * is below uniform sampling's with 1.5 times those rays. The added rays per stratum against
+ * the bright neighbour's multiple of the threshold (refine_rays).
  */
 #include <gtest/gtest.h>
 
@@ -71,6 +72,16 @@ TEST(RecordRefine, UnbiasedUnderASmallBrightPatchWithFewerRaysForTheSameError) {
   EXPECT_NEAR(uniform.mean, exact, 4 * uniform.standard_error);
   EXPECT_LT(refined.rmse, uniform.rmse) << "refined " << refined.rmse << " at " << refined.rays << " rays, uniform "
                                         << uniform.rmse << " at " << uniform.rays;
+}
+
+TEST(RecordRefine, RaysGrowWithTheBrightNeighbour) {
+  // None at or under the threshold, one per whole multiple of it above, up to kRefineRays.
+  EXPECT_EQ(refine_rays(0.5), 0);
+  EXPECT_EQ(refine_rays(1.0), 0);
+  EXPECT_EQ(refine_rays(1.5), 1);
+  EXPECT_EQ(refine_rays(2.5), 2);
+  EXPECT_EQ(refine_rays(100.0), kRefineRays);
+  EXPECT_EQ(refine_rays(std::nan("")), 0);
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
  */
 #include "gi/record_compute.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <limits>
 
@@ -83,6 +85,11 @@ void gather_hemisphere_rows(const ShadingContext& ctx, const SurfacePoint& sp, u
   }
 }
 
+int refine_rays(double over_threshold) {
+  if (!(over_threshold > 1)) return 0;
+  return int(std::min(double(kRefineRays), std::floor(over_threshold)));
+}
+
 int refine_bright_strata(const ShadingContext& ctx, const SurfacePoint& sp, uint32_t level, uint32_t seed,
                          const DeeperIndirect* deeper, HemisphereSamples& samples, RayCounts& counts) {
   const int M = samples.layout.theta, N = samples.layout.phi;
@@ -91,33 +98,37 @@ int refine_bright_strata(const ShadingContext& ctx, const SurfacePoint& sp, uint
   double total = 0;
   for (size_t i = 0; i < n; ++i) total += y[i] = double(luminance(samples.radiance[i]));
   if (!(total > 0)) return 0;
-  // Strata to refine, chosen from the first rays alone before any is added.
+  // Strata to refine and their added rays, chosen from the first rays alone before any is added.
   std::vector<uint32_t> chosen;
+  std::vector<uint8_t> added;
   for (int j = 0; j < M; ++j)
     for (int k = 0; k < N; ++k) {
       const size_t i = size_t(j) * size_t(N) + size_t(k);
       const double others_mean = (total - y[i]) / double(n - 1);
-      bool bright_neighbour = false;
-      for (int dj = -1; dj <= 1 && !bright_neighbour; ++dj)
+      double brightest = 0;
+      for (int dj = -1; dj <= 1; ++dj)
         for (int dk = -1; dk <= 1; ++dk) {
           if ((dj == 0 && dk == 0) || j + dj < 0 || j + dj >= M) continue;
-          if (y[size_t(j + dj) * size_t(N) + size_t((k + dk + N) % N)] > kBrightRatio * others_mean) {
-            bright_neighbour = true;
-            break;
-          }
+          brightest = std::max(brightest, y[size_t(j + dj) * size_t(N) + size_t((k + dk + N) % N)]);
         }
-      if (bright_neighbour) chosen.push_back(uint32_t(i));
+      const int more = refine_rays(brightest / (double(kBrightRatio) * others_mean));
+      if (more > 0) {
+        chosen.push_back(uint32_t(i));
+        added.push_back(uint8_t(more));
+      }
     }
   if (chosen.empty()) return 0;
   samples.rays.assign(n, 1);
   samples.rot_integrand.resize(n);
   const Frame frame(sp.ns);
   Rng rng(seed, 0xb417u, 0x4e4e);
-  for (const uint32_t i : chosen) {
-    const int j = int(i) / N, k = int(i) % N;
+  int added_rays = 0;
+  for (size_t c = 0; c < chosen.size(); ++c) {
+    const uint32_t i = chosen[c];
+    const int j = int(i) / N, k = int(i) % N, more = added[c];
     Vec3 sum = samples.radiance[i], rot = samples.radiance[i] * tan_theta_of(samples.sin2[i]);
     double inverse_distance = std::isfinite(samples.distance[i]) ? 1.0 / samples.distance[i] : 0.0;
-    for (int r = 0; r < kRefineRays; ++r) {
+    for (int r = 0; r < more; ++r) {
       const float u = (float(j) + rng.uniform()) / float(M);
       const float v = (float(k) + rng.uniform()) / float(N);
       Vec3 radiance;
@@ -127,13 +138,14 @@ int refine_bright_strata(const ShadingContext& ctx, const SurfacePoint& sp, uint
       rot += radiance * tan_theta_of(u);
       if (std::isfinite(distance)) inverse_distance += 1.0 / distance;
     }
-    const float rays = float(1 + kRefineRays);
-    samples.rays[i] = uint8_t(1 + kRefineRays);
+    const float rays = float(1 + more);
+    samples.rays[i] = uint8_t(1 + more);
     samples.radiance[i] = sum / rays;
     samples.rot_integrand[i] = rot / rays;
     samples.distance[i] = inverse_distance > 0 ? float(double(rays) / inverse_distance) : std::numeric_limits<float>::infinity();
+    added_rays += more;
   }
-  return int(chosen.size()) * kRefineRays;
+  return added_rays;
 }
 
 Record record_from_samples(const HemisphereSamples& s, const Frame& frame, Vec3 position) {

@@ -16,9 +16,14 @@
  *
  * Bright strata (refine_bright_strata): a small bright source (a sunlit patch, a lamp) that one
  * stratum's ray happened to hit is likely to reach into the neighbouring strata too, whose rays
- * may have missed it. Once every stratum has its first ray, a stratum takes kRefineRays more
- * rays when one of its 8 neighbours brought a luminance above kBrightRatio times the mean of
- * the strata other than itself. The choice never reads the stratum's own first ray, so its
+ * may have missed it. Once every stratum has its first ray, a stratum takes more rays when one
+ * of its 8 neighbours brought a luminance above kBrightRatio times the mean of the strata other
+ * than itself: one ray per whole multiple of that threshold the brightest neighbour reaches, up
+ * to kRefineRays (1 from 8 times the mean, 2 from 16, 3 from 24). What a stratum's extra rays
+ * can take out of the record's error grows with the bright neighbour's share of the total,
+ * while each ray costs the same: a neighbour just over the threshold paid for 3 rays where
+ * bright strata are many and moderate (the conference room under six lamps: 13% of the
+ * render's CPU for 2.5% of its blotch error), while a small strong source keeps all 3. The choice never reads the stratum's own first ray, so its
  * rays stay independent of it and the stratum's mean over all its rays stays unbiased (a choice
  * that read its own ray would pull exactly the lucky strata back). A refined stratum's radiance
  * is the mean of its rays, its distance their harmonic mean, and the rotational gradient's
@@ -69,6 +74,9 @@ void gather_hemisphere_rows(const ShadingContext& ctx, const SurfacePoint& sp, u
 // same seed as the rows'. Returns the rays added.
 constexpr float kBrightRatio = 8;
 constexpr int kRefineRays = 3;
+// The rays a stratum adds for a brightest neighbour `over_threshold` times kBrightRatio times
+// the others' mean: none up to 1, then its whole part, up to kRefineRays (see above).
+int refine_rays(double over_threshold);
 int refine_bright_strata(const ShadingContext& ctx, const SurfacePoint& sp, uint32_t level, uint32_t seed,
                          const DeeperIndirect* deeper, HemisphereSamples& samples, RayCounts& counts);
 
