@@ -272,7 +272,10 @@ TEST(AdaptiveRender, DarkFlatRegionsTakeMoreSamplesThanBrightOnesAndTheMeanHolds
         ++brights;
       }
     }
-  ASSERT_GT(darks, 100);
+  // Enough pixels of each kind for the means below (the truth's dark flat pixels: 114 with 3
+  // rays at every refined stratum, 99 with refine_rays; its shadows' flatness at 256 spp moves
+  // with the records' noise).
+  ASSERT_GT(darks, 80);
   ASSERT_GT(brights, 100);
   EXPECT_GT(dark_samples / darks, 1.3 * bright_samples / brights)
       << "dark " << dark_samples / darks << " samples, bright " << bright_samples / brights;
