@@ -764,8 +764,7 @@ void append_primitive(Scene& scene, const tg::Model& model, const tg::Primitive&
   texcoords("TEXCOORD_0", uvs);
   // TEXCOORD_1 is kept only where the material reads it, and then it must be there.
   const Material& mat = scene.materials[material];
-  const bool reads_set1 = (mat.kd_texture >= 0 && mat.kd_map.set == 1) || (mat.alpha_texture >= 0 && mat.alpha_map.set == 1) ||
-                          (mat.mr_texture >= 0 && mat.mr_map.set == 1);
+  const bool reads_set1 = mat.reads_texcoord_set1();
   if (reads_set1) {
     texcoords("TEXCOORD_1", uvs1);
     if (uvs1.count == 0)

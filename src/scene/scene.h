@@ -44,6 +44,11 @@ struct Material {
   bool glossy() const { return kind == SurfaceKind::diffuse && max_component(ks) > 0; }
   bool specular() const { return kind != SurfaceKind::diffuse; }
   bool cutout() const { return alpha < 1 || alpha_texture >= 0; }
+  // True where one of its texture maps reads glTF's second coordinate set (TEXCOORD_1).
+  bool reads_texcoord_set1() const {
+    return (kd_texture >= 0 && kd_map.set == 1) || (alpha_texture >= 0 && alpha_map.set == 1) ||
+           (mr_texture >= 0 && mr_map.set == 1);
+  }
 };
 
 // A point or spot light (glTF's KHR_lights_punctual): a delta light, reached by shadow rays only.
