@@ -54,6 +54,11 @@ struct Material {
     const float other = std::max(max_component(ks), kind == SurfaceKind::dielectric ? max_component(tf) : 0.0f);
     return max_component(kd) <= kFaintDiffuseShare * other;
   }
+  // True where one of its texture maps reads glTF's second coordinate set (TEXCOORD_1).
+  bool reads_texcoord_set1() const {
+    return (kd_texture >= 0 && kd_map.set == 1) || (alpha_texture >= 0 && alpha_map.set == 1) ||
+           (mr_texture >= 0 && mr_map.set == 1);
+  }
 };
 
 // A point or spot light (glTF's KHR_lights_punctual): a delta light, reached by shadow rays only.
