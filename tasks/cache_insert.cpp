@@ -30,11 +30,19 @@ float clamp_record_radius(const PassContext& pass, Record& r, float chain_length
   return influence;
 }
 
+RadiusFloor image_radius_floor(const PassContext& pass) {
+  const RenderSettings& s = pass.shading.settings;
+  const float px_per_accuracy = s.min_spacing_px / s.accuracy_in_use();
+  const Camera* camera = &pass.shading.camera;
+  return [camera, px_per_accuracy](Vec3 p) { return px_per_accuracy * camera->pixel_footprint(p); };
+}
+
 void cache_insert(const PassContext& pass, Record& record, float chain_length) {
   clamp_record_radius(pass, record, chain_length);
   if (!pass.shading.settings.gradients)
     for (int c = 0; c < 3; ++c) record.rot_grad[c] = record.trans_grad[c] = Vec3(0);
-  if (pass.tile_records) pass.tile_records->add(record);  // published at the pass's end
+  if (pass.tile_records) pass.tile_records->add(record);  // published (and clamped) at the pass's end
+  else if (pass.shading.settings.neighbour_clamp) pass.cache->insert_clamped(record, image_radius_floor(pass));
   else pass.cache->insert(record);
 }
 

@@ -6,13 +6,20 @@
  *  - by the image: a * R between --min-spacing and --max-spacing pixels, projected at the
  *    record's depth through the camera; where that makes R exceed the gradient's limit, the
  *    translational gradient is scaled down to match instead.
- * In a deterministic pass the record goes to the tile's own records instead of the cache.
+ * Then, unless --no-neighbour-clamp, the cache clamps it and its neighbours by each other
+ * (neighbour_clamp.h). In a deterministic pass the record goes to the tile's own records
+ * instead of the cache, and is clamped when the pass's end publishes it.
  */
 #pragma once
 #include "cache/record.h"
 #include "tasks/pass_context.h"
 
 namespace icr {
+
+// The smallest radius R the image allows at a point (--min-spacing pixels of reach there): the
+// floor of neighbour clamping (neighbour_clamp.h). A record seen through mirrors or glass may
+// have a larger floor of its own (clamp_record_radius's chain length); this one ignores it.
+RadiusFloor image_radius_floor(const PassContext& pass);
 
 // Clamps record.radius in place and returns the influence radius a * R (world units).
 // `chain_length` > 0: the record's point is seen through mirrors or glass, at that distance

@@ -12,11 +12,16 @@ void TileRecords::accumulate(Vec3 x, Vec3 n, uint32_t level, float accuracy, Irr
   }
 }
 
-size_t publish_records(IrradianceCache& cache, const RecordsByTile& records_by_tile) {
+size_t publish_records(IrradianceCache& cache, const RecordsByTile& records_by_tile, const RadiusFloor* clamp_floor) {
   size_t published = 0;
   for (const auto& tile_records : records_by_tile)
     for (const Record& r : tile_records) {
-      cache.publish(r);
+      if (clamp_floor) {
+        Record clamped = r;
+        cache.publish_clamped(clamped, *clamp_floor);
+      } else {
+        cache.publish(r);
+      }
       ++published;
     }
   return published;

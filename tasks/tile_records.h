@@ -37,7 +37,9 @@ class TileRecords {
 using RecordsByTile = std::vector<std::vector<Record>>;
 
 // Publishes every record of `records_by_tile` into `cache`, tile 0 first, each tile's in
-// creation order. Call with no lookup in flight. Returns how many it published.
-size_t publish_records(IrradianceCache& cache, const RecordsByTile& records_by_tile);
+// creation order; with a floor, after neighbour clamping (neighbour_clamp.h: in that order, so
+// deterministic). Call with no lookup in flight. Returns how many it published.
+size_t publish_records(IrradianceCache& cache, const RecordsByTile& records_by_tile,
+                       const RadiusFloor* clamp_floor = nullptr);
 
 }  // namespace icr

@@ -4,7 +4,8 @@
  * nodes) go into one Octree; at random points, Octree::interpolate must agree with a scan
  * over every record that applies the same validity rule (valid_weight): the same hit or miss,
  * and the same weighted average up to float summation order. A walk over all records must
- * see each record exactly once (its home entry), however many nodes list it.
+ * see each record exactly once (its home entry), however many nodes list it. Neighbour
+ * clamping shrinks radii both ways, within its floor, and lookups see the shrunk radii.
  */
 #include <cmath>
 #include <set>
@@ -179,6 +180,69 @@ TEST(Octree, SlotsMapToConsecutiveChunkPositions) {
   chunk_of_slot(4 * ((1u << 24) - 1) / 3, chunk, offset);  // the first slot past 12 chunks
   EXPECT_EQ(chunk, NodeBlock::kChunks);
   EXPECT_EQ(offset, 0u);
+}
+
+// Neighbour clamping (neighbour_clamp.h): a large record inserted first shrinks to a small
+// neighbour's radius plus their distance when the small one is inserted clamped; a large one
+// inserted after a small one is clamped itself; neither goes below the floor; records facing
+// away or of another bounce level are left alone; lookups and gathers use the shrunk radius.
+Record flat_record(Vec3 position, float radius, Vec3 normal = Vec3(0, 1, 0), uint32_t level = 0) {
+  Record r;
+  r.position = position;
+  r.normal = normal;
+  r.irradiance = Vec3(1);
+  r.radius = radius;
+  r.level = level;
+  return r;
+}
+
+TEST(Octree, NeighbourClampingShrinksBothWays) {
+  const float accuracy = 0.4f;
+  const RadiusFloor no_floor = [](Vec3) { return 0.0f; };
+  Octree tree(Vec3(0), Vec3(1), size_t(64) << 20, accuracy);
+  OctreeCounters counters;
+  Record big = flat_record(Vec3(0.2f, 0.5f, 0.5f), 0.5f);
+  tree.clamp_neighbours(big, no_floor, true);
+  EXPECT_EQ(big.radius, 0.5f) << "nothing to clamp against";
+  const uint32_t big_id = tree.insert(big, counters);
+  // Before the small record: (0.2 + 0.4 * 0.5 - 0.01) is within the big record's reach.
+  const Vec3 probe(0.39f, 0.5f, 0.5f);
+  Vec3 e;
+  ASSERT_TRUE(tree.interpolate(probe, Vec3(0, 1, 0), 0, e));
+  Record small = flat_record(Vec3(0.4f, 0.5f, 0.5f), 0.01f);
+  tree.clamp_neighbours(small, no_floor, true);
+  EXPECT_EQ(small.radius, 0.01f);
+  tree.insert(small, counters);
+  EXPECT_NEAR(tree.record(big_id).radius, 0.01f + 0.2f, 1e-6f) << "R_big <= R_small + d";
+  // Now the big record reaches 0.4 * 0.21 = 0.084 only, and the small one 0.004.
+  EXPECT_FALSE(tree.interpolate(probe, Vec3(0, 1, 0), 0, e)) << "the lookup must use the shrunk radius";
+  CandidateSet set;
+  set.reset(probe, 0.001f, 0, accuracy);
+  tree.gather(probe, 0.001f, 0, set);
+  set.end_tier();
+  EXPECT_FALSE(set.interpolate(probe, Vec3(0, 1, 0), e)) << "gathered copies carry the shrunk radius";
+
+  // A large record after a small one is clamped itself; one facing away or of another level is not.
+  Record late = flat_record(Vec3(0.7f, 0.5f, 0.5f), 0.5f);
+  tree.clamp_neighbours(late, no_floor, true);
+  EXPECT_NEAR(late.radius, 0.01f + 0.3f, 1e-6f);
+  Record facing = flat_record(Vec3(0.7f, 0.5f, 0.5f), 0.5f, Vec3(1, 0, 0));
+  tree.clamp_neighbours(facing, no_floor, true);
+  EXPECT_EQ(facing.radius, 0.5f);
+  Record deeper = flat_record(Vec3(0.7f, 0.5f, 0.5f), 0.5f, Vec3(0, 1, 0), 1);
+  tree.clamp_neighbours(deeper, no_floor, true);
+  EXPECT_EQ(deeper.radius, 0.5f);
+
+  // The floor: neither radius goes below it (nor above its own).
+  const RadiusFloor floor = [](Vec3) { return 0.35f; };
+  Record floored = flat_record(Vec3(0.7f, 0.5f, 0.5f), 0.5f);
+  tree.clamp_neighbours(floored, floor, false);
+  EXPECT_EQ(floored.radius, 0.35f);
+  EXPECT_NEAR(tree.record(big_id).radius, 0.21f, 1e-6f) << "shrink_neighbours false leaves them";
+  Record tiny = flat_record(Vec3(0.25f, 0.5f, 0.5f), 0.001f);
+  tree.clamp_neighbours(tiny, floor, true);
+  EXPECT_NEAR(tree.record(big_id).radius, 0.21f, 1e-6f) << "0.21 is below the floor: kept";
+  EXPECT_EQ(tiny.radius, 0.001f) << "the floor never raises a radius";
 }
 
 }  // namespace

@@ -66,6 +66,11 @@ class IrradianceCache {
   // Stores a record where every thread sees it at once; called with no lookup or insert in
   // flight, from one thread (the end of a deterministic pass, loading a cache file).
   virtual void publish(const Record& record) { insert(record); }
+  // insert() and publish() after neighbour clamping (neighbour_clamp.h): the record's radius is
+  // clamped by the records it will sit among, and theirs by it, in the store it goes to (LW:
+  // its thread's local cache, the global one read but left as it is).
+  virtual void insert_clamped(Record& record, const RadiusFloor& floor) = 0;
+  virtual void publish_clamped(Record& record, const RadiusFloor& floor) = 0;
   // Called between frames, with no lookup or insert in flight.
   virtual void end_frame() {}
   // Every record the cache holds (globally visible ones; call after end_frame()).

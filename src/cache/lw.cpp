@@ -51,6 +51,18 @@ class LwCache final : public IrradianceCache {
     local.tree->insert(r, local.counters);
     ++local.records_total;
   }
+  // Clamped by the global records too (read-only during the frame: they stay as they are), and
+  // both ways by the thread's own.
+  void insert_clamped(Record& r, const RadiusFloor& floor) override {
+    global_->clamp_neighbours(r, floor, false);
+    Local& local = locals_.local();
+    if (local.tree) local.tree->clamp_neighbours(r, floor, true);
+    insert(r);
+  }
+  void publish_clamped(Record& r, const RadiusFloor& floor) override {
+    global_->clamp_neighbours(r, floor, true);
+    publish(r);
+  }
   void end_frame() override {
     const auto start = Clock::now();
     peak_local_bytes_ = std::max(peak_local_bytes_, local_bytes());

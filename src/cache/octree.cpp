@@ -10,12 +10,12 @@ namespace icr {
 
 namespace {
 
-// A record's fields, from a Record into its slot or back: StoredRecord names them as Record does.
+// A record's fields but its radius, from a Record into its slot or back: StoredRecord names them
+// as Record does. (A published radius may shrink: it is read with current_radius().)
 template <class To, class From>
 void copy_record_fields(To& to, const From& from) {
   to.position = from.position;
   to.normal = from.normal;
-  to.radius = from.radius;
   to.level = from.level;
   to.irradiance = from.irradiance;
   for (int c = 0; c < 3; ++c) {
@@ -58,6 +58,7 @@ uint32_t Octree::insert(const Record& r, OctreeCounters& counters) {
   StoredRecord& slot = records_.block_of(index).slot[index % RecordBlock::kSize];
   // Plain stores: no reader can reach the slot until append() publishes it with release.
   copy_record_fields(slot, r);
+  slot.radius = r.radius;
   slot.checksum = record_checksum(r);
 
   const float influence = accuracy_ * r.radius;
@@ -153,7 +154,8 @@ void Octree::accumulate(Vec3 x, Vec3 n, uint32_t level, IrradianceSum& sum) cons
     if (beyond_reach(x, xi, radius, accuracy)) return;
     const StoredRecord& r = stored(id);
     if (r.level != level) return;
-    add_valid_record(x, n, xi, r.normal, radius, accuracy, r.irradiance, r.rot_grad, r.trans_grad, sum);
+    // The entry's radius is the one inserted; the record's may have shrunk since.
+    add_valid_record(x, n, xi, r.normal, current_radius(id), accuracy, r.irradiance, r.rot_grad, r.trans_grad, sum);
   };
   // One path: the nodes that contain x. Every record whose sphere reaches x is listed there.
   uint32_t node = root_;
@@ -172,6 +174,35 @@ void Octree::accumulate(Vec3 x, Vec3 n, uint32_t level, IrradianceSum& sum) cons
 }
 
 void Octree::gather(Vec3 centre, float reach, uint32_t level, CandidateSet& out) const {
+  std::vector<uint32_t>& ids = out.gather_scratch();
+  collect_in_ball(centre, reach, ids);
+  for (uint32_t id : ids)
+    if (stored(id).level == level) out.add(record(id));
+}
+
+void Octree::clamp_neighbours(Record& r, const RadiusFloor& floor, bool shrink_neighbours) {
+  thread_local std::vector<uint32_t> ids;  // scratch, kept to reuse its memory
+  collect_in_ball(r.position, r.radius, ids);
+  auto neighbour = [&](uint32_t id) {
+    const StoredRecord& s = stored(id);
+    return s.level == r.level && clamping_neighbours(r.normal, s.normal, accuracy_);
+  };
+  // The new record's radius first, by every neighbour; then theirs by its final one.
+  const float own_floor = floor(r.position);
+  for (uint32_t id : ids)
+    if (neighbour(id)) r.radius = clamped_radius(r.radius, current_radius(id), length(stored(id).position - r.position), own_floor);
+  if (!shrink_neighbours) return;
+  for (uint32_t id : ids) {
+    if (!neighbour(id)) continue;
+    const StoredRecord& s = stored(id);
+    const float now = current_radius(id);
+    const float clamped = clamped_radius(now, r.radius, length(s.position - r.position), floor(s.position));
+    // relaxed: see current_radius(); a racing shrink may win with a larger value (octree.h).
+    if (clamped < now) std::atomic_ref<float>(const_cast<float&>(s.radius)).store(clamped, std::memory_order_relaxed);
+  }
+}
+
+void Octree::collect_in_ball(Vec3 centre, float reach, std::vector<uint32_t>& ids) const {
   // Every node whose cube meets the ball's box: a record whose sphere reaches a point q of the
   // ball is listed in the node of its depth that contains q (insert_below's overlap rule), and
   // every ancestor of that node contains q too. A lookup outside the root cube descends as if
@@ -180,7 +211,6 @@ void Octree::gather(Vec3 centre, float reach, uint32_t level, CandidateSet& out)
   const Vec3 box_lo = vmin(vmax(centre - Vec3(reach), root_lo), root_hi);
   const Vec3 box_hi = vmin(vmax(centre + Vec3(reach), root_lo), root_hi);
   const float accuracy = accuracy_;
-  std::vector<uint32_t>& ids = out.gather_scratch();
   ids.clear();
   // Plain floats, not Vec3: Vec3's default member initializers would zero the whole stack on
   // every gather (6.5 KB, a large share of the gather's time).
@@ -219,14 +249,13 @@ void Octree::gather(Vec3 centre, float reach, uint32_t level, CandidateSet& out)
   // A record is listed in up to 8 nodes of its depth; the ball may meet several of them.
   std::sort(ids.begin(), ids.end());
   ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-  for (uint32_t id : ids)
-    if (stored(id).level == level) out.add(record(id));
 }
 
 Record Octree::record(uint32_t id) const {
   const StoredRecord& stored_record = stored(id);
   Record r;
   copy_record_fields(r, stored_record);
+  r.radius = current_radius(id);
   return r;
 }
 

@@ -26,6 +26,15 @@
  *    skip entries still holding 0, and only then read the rest.
  * The memory cap (max_bytes) bounds both directories; exceeding it throws CacheFull.
  *
+ * Radii after publication: neighbour clamping (neighbour_clamp.h) may shrink a published
+ * record's radius, never raise it. The record's radius is then read and written as a relaxed
+ * std::atomic_ref (any value a reader sees is a valid radius: the inserted one or a clamped
+ * one); a shrink is a load and a store, no retry, so two threads shrinking one record at once
+ * may leave the larger of their two values (free mode only: deterministic passes publish from
+ * one thread). Entries keep the radius as inserted, an upper bound, for their distance pretests;
+ * every full validity test reads the record's current radius. The checksum covers the record
+ * as inserted.
+ *
  * The octree owns Ward's accuracy a: it decides both where a record goes and which records
  * a lookup accepts.
  */
@@ -35,8 +44,10 @@
 #include <cstdint>
 #include <memory>
 #include <stdexcept>
+#include <vector>
 
 #include "cache/candidates.h"
+#include "cache/neighbour_clamp.h"
 #include "cache/record.h"
 #include "cache/weights.h"
 
@@ -165,6 +176,9 @@ class Octree {
   // Adds to `out`'s current tier every published record of `level` whose sphere of validity
   // reaches the ball (centre, reach), once each, in index order (candidates.h).
   void gather(Vec3 centre, float reach, uint32_t level, CandidateSet& out) const;
+  // Neighbour clamping (neighbour_clamp.h) of a record about to be inserted: its radius by
+  // every neighbour's here, and where shrink_neighbours, theirs by its (in index order).
+  void clamp_neighbours(Record& record, const RadiusFloor& floor, bool shrink_neighbours);
 
   // Calls f(index) for every published record (for merges, saving and checks).
   template <class F>
@@ -203,6 +217,15 @@ class Octree {
   void for_each_entry(uint32_t node, F&& f) const;
 
   const StoredRecord& stored(uint32_t index) const { return records_.block_of(index).slot[index % RecordBlock::kSize]; }
+  // The record's radius now (see "Radii after publication" above).
+  float current_radius(uint32_t index) const {
+    // relaxed: a radius is one float that only shrinks; any value read is a valid radius, and
+    // the record's other fields were published by the entry's release (nothing else to order).
+    return std::atomic_ref<float>(const_cast<float&>(stored(index).radius)).load(std::memory_order_relaxed);
+  }
+  // The published records whose sphere of validity meets the ball (centre, reach), sorted,
+  // once each, into `ids` (every level).
+  void collect_in_ball(Vec3 centre, float reach, std::vector<uint32_t>& ids) const;
 
   BlockPool<RecordBlock> records_;
   BlockPool<NodeBlock> nodes_;

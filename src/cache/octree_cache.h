@@ -47,6 +47,12 @@ class OctreeCache final : public IrradianceCache {
     [[maybe_unused]] const auto guard = access_.guard();  // held for the call: a no-op, or the lock
     tree_.insert(r, access_.counters());
   }
+  void insert_clamped(Record& r, const RadiusFloor& floor) override {
+    [[maybe_unused]] const auto guard = access_.guard();  // held for both steps: a no-op, or the lock
+    tree_.clamp_neighbours(r, floor, true);
+    tree_.insert(r, access_.counters());
+  }
+  void publish_clamped(Record& r, const RadiusFloor& floor) override { insert_clamped(r, floor); }
   const Octree& global() const override { return tree_; }
   CacheStats stats() const override {
     CacheStats s = octree_stats(tree_);

@@ -4,6 +4,7 @@
 #include "render/deterministic_frame.h"
 
 #include "core/clock.h"
+#include "tasks/cache_insert.h"
 #include "tasks/deterministic_pass.h"
 #include "tasks/tile_loop.h"
 
@@ -32,7 +33,9 @@ void run_and_publish(const PassContext& pass, const std::vector<Tile>& tiles, Cl
     records = run_claimed_pass(pass, tiles, [&cluster](size_t& index) { return cluster.next_tile(index); });
     cluster.share_records(records);
   }
-  if (pass.cache) publish_records(*pass.cache, records);
+  if (!pass.cache) return;
+  const RadiusFloor floor = image_radius_floor(pass);
+  publish_records(*pass.cache, records, pass.shading.settings.neighbour_clamp ? &floor : nullptr);
 }
 
 }  // namespace

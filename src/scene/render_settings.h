@@ -46,10 +46,13 @@ struct RenderSettings {
   // records (perf/results/error_metric.md). Unset accuracy: the metric's default.
   ErrorMetric error_metric = ErrorMetric::hessian;
   std::optional<float> accuracy;
-  float min_spacing_px = 1.5f;    // influence radius clamp, in image pixels
+  // Influence radius clamp, in image pixels. The smallest is 3: with neighbour clamping a record's
+  // small radius spreads to its neighbours, and 1.5 made 1.9x sponza-sun's records (issue 29).
+  float min_spacing_px = 3.0f;
   float max_spacing_px = 20.0f;
   bool overture = true;
   bool gradients = true;          // false: interpolate without gradients (for comparisons)
+  bool neighbour_clamp = true;    // false: records' radii not clamped by their neighbours' (neighbour_clamp.h)
   int path_spp = 64;              // samples per pixel for --gi path
   // Adaptive sampling: 0 gives every pixel samples_per_pixel(); T > 0 stops a pixel once the
   // standard error of its mean luminance is at most T times that mean (film/pixel_estimate.h),
@@ -164,6 +167,8 @@ inline const std::vector<SettingSpec>& render_setting_table() {
         {"--no-overture", 201, "skip the overture pass", 0, 0, true, 0, true}}},
       {"gradients", true, SettingKind::boolean, [](S& s, double v) { s.gradients = v != 0; }, {}, "", nullptr, "",
        {{"--no-gradients", 210, "interpolate records without their gradients", 0, 0, true, 0}}},
+      {"neighbour_clamp", true, SettingKind::boolean, [](S& s, double v) { s.neighbour_clamp = v != 0; }, {}, "", nullptr,
+       "", {{"--no-neighbour-clamp", 211, "records' radii not clamped by their neighbours' (Krivanek et al. 2006)", 0, 0, true, 0}}},
       {"path_spp", true, SettingKind::integer, [](S& s, double v) { s.path_spp = int(v); }, {}, "",
        [](const S& s) { return s.path_spp >= 1 && s.path_spp <= 1 << 20; }, range_rule(1, 1 << 20)},
       {"noise_threshold", true, SettingKind::real, [](S& s, double v) { s.noise_threshold = float(v); }, {}, "",
