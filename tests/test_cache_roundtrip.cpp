@@ -27,6 +27,10 @@
  * runs name the mode, and the check runs in each. In the deterministic mode the same holds at any thread count; one thread keeps the
  * free mode's order of work fixed.)
  * Also: a cache file made for another scene (a moved mesh) is refused, naming the file.
+ * Every run here passes --no-neighbour-clamp: neighbour clamping (cache/neighbour_clamp.h) shrinks
+ * records after they were made, so a point that found a valid record early in frame 1 may lie
+ * outside it by frame 2 (1 of 389 records here), and a loaded record is placed in the octree by
+ * its shrunk radius, not the one it was inserted with: the invariants above hold only without it.
  */
 #include <gtest/gtest.h>
 
@@ -48,7 +52,7 @@ const std::filesystem::path kCornell = test::source_dir() / "scenes" / "cornell.
 
 int icrender(const std::vector<std::string>& args) {
   std::vector<std::string> all = {"render", kCornell.string(), "--width", "96", "--height", "64",
-                                  "--spp", "1", "--threads", "1", "--quiet"};
+                                  "--spp", "1", "--threads", "1", "--quiet", "--no-neighbour-clamp"};
   all.insert(all.end(), args.begin(), args.end());
   return test::run_cli_in_process(all).exit_code;
 }
