@@ -134,10 +134,16 @@ TEST(IrradianceCacheGradients, LowerTheErrorAtTheSameRecordCount) {
               without_gradients, static_cast<unsigned long long>(records_with));
 }
 
+// Ward's counts are the paper's rule alone: no neighbour clamping (which takes this count from
+// 2,541 to about 3,750) and his image clamp's 1.5 pixels, the default when the band was set.
 uint64_t records_at_accuracy(float accuracy, ErrorMetric metric = ErrorMetric::ward) {
   SceneDesc desc = test::load_desc(kCornell);
   desc.render.accuracy = accuracy;
   desc.render.error_metric = metric;
+  if (metric == ErrorMetric::ward) {
+    desc.render.neighbour_clamp = false;
+    desc.render.min_spacing_px = 1.5f;
+  }
   desc.render.spp = 1;
   return test::render_desc(desc, CacheVariant::tra, 1).stats.cache.records;
 }
@@ -168,8 +174,12 @@ TEST(IrradianceCacheCounts, CornellHessianRecordsFallWithAccuracy) {
   }
 }
 
-TEST(IrradianceCacheCounts, SecondRenderOverAFullCacheCreatesNoRecord) {
+// Exactly none without neighbour clamping. With it (the default) a record made late in the first
+// render may shrink an earlier one and leave points it covered uncovered: a few, at most 4% of
+// the first render's records (28 of 1,179 when this was written).
+RenderStats second_render(bool neighbour_clamp, RenderStats& first) {
   SceneDesc desc = test::load_desc(kCornell);
+  desc.render.neighbour_clamp = neighbour_clamp;
   desc.camera.width = 300;
   desc.camera.height = 200;
   // The same camera samples both times: adaptive sampling would let the second render's pixels,
@@ -180,12 +190,24 @@ TEST(IrradianceCacheCounts, SecondRenderOverAFullCacheCreatesNoRecord) {
   RenderOptions options;
   options.cache = CacheVariant::tra;
   Renderer renderer(scene, desc, options);
-  RenderStats first, second;
+  RenderStats second;
   renderer.render_frame(first);
   renderer.render_frame(second);
+  return second;
+}
+
+TEST(IrradianceCacheCounts, SecondRenderOverAFullCacheCreatesNoRecord) {
+  RenderStats first;
+  const RenderStats second = second_render(false, first);
   EXPECT_GT(first.totals.records_created, 0u);
   EXPECT_EQ(second.totals.records_created, 0u);
   EXPECT_EQ(second.totals.interpolated, second.totals.lookups);
+  RenderStats first_clamped;
+  const RenderStats second_clamped = second_render(true, first_clamped);
+  std::printf("neighbour clamping: %llu records, then %llu more\n",
+              static_cast<unsigned long long>(first_clamped.totals.records_created),
+              static_cast<unsigned long long>(second_clamped.totals.records_created));
+  EXPECT_LE(second_clamped.totals.records_created, first_clamped.totals.records_created / 25);
 }
 
 }  // namespace

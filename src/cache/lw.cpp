@@ -63,6 +63,7 @@ class LwCache final : public IrradianceCache {
     global_->clamp_neighbours(r, floor, true);
     publish(r);
   }
+  // The local records go in as they are: records of different threads never clamp each other.
   void end_frame() override {
     const auto start = Clock::now();
     peak_local_bytes_ = std::max(peak_local_bytes_, local_bytes());
