@@ -134,6 +134,10 @@ SceneDesc load_desc(const Options& o) {
   desc.render.noise_threshold = 0;
   // And Ward's record radius, whatever the scene file says (its accuracy, or Ward's default).
   desc.render.error_metric = ErrorMetric::ward;
+  // Ward's rule alone, as Table 1 and the orbits were measured: no neighbour clamping, and the
+  // 1.5-pixel smallest spacing that was the default then (unless the scene file sets one).
+  desc.render.neighbour_clamp = false;
+  if (desc.render.min_spacing_px == RenderSettings{}.min_spacing_px) desc.render.min_spacing_px = 1.5f;
   if (o.spp) desc.render.spp = *o.spp;
   else if (desc.render.spp == RenderSettings{}.spp) desc.render.spp = kPaperSpp;
   if (o.walk_lookups) desc.render.lookups = LookupMode::walk;

@@ -25,8 +25,9 @@ namespace {
 const std::string kScene = (source_dir() / "perf" / "scenes" / "cornell-orbit.json").string();
 const std::string kArgs = " --width 48 --height 32 --frames 3 --threads 1";
 // What icrender-lockstep renders: the same samples in every pixel, 9 where the scene says nothing
-// (the orbit scenes say 1), and Ward's record radius (the paper's).
-const std::string kFixedSampling = " --noise-threshold 0 --error-metric ward";
+// (the orbit scenes say 1), and Ward's record radius and rule alone (the paper's: no neighbour
+// clamping, 1.5 pixels' smallest spacing).
+const std::string kFixedSampling = " --noise-threshold 0 --error-metric ward --no-neighbour-clamp --min-spacing 1.5";
 const std::string kPaperSampling = " --spp 9" + kFixedSampling;
 
 CliResult run_lockstep(const std::string& args) { return run_program(ICRENDER_LOCKSTEP_BIN, args); }
