@@ -47,7 +47,9 @@ struct RenderSettings {
   ErrorMetric error_metric = ErrorMetric::hessian;
   std::optional<float> accuracy;
   // Influence radius clamp, in image pixels. The smallest is 3: with neighbour clamping a record's
-  // small radius spreads to its neighbours, and 1.5 made 1.9x sponza-sun's records (issue 29).
+  // small radius spreads to its neighbours; 1.5 made 1.9x sponza-sun's records. Against 1.5
+  // without the clamp, 3 takes 5% more rays on sponza-sun and 3% fewer on classroom; 3.5 7% and
+  // 13% fewer, but classroom's blotch error rises from 0.47 to 0.49-0.50 of f0df150's (issue 29).
   float min_spacing_px = 3.0f;
   float max_spacing_px = 20.0f;
   bool overture = true;
