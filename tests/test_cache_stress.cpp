@@ -4,7 +4,9 @@
  *  - every thread finds each record it inserted right after inserting it (read-your-writes);
  *  - afterwards a lookup at each record's own position and normal returns that record's value;
  *  - no record is torn: each stored record matches the checksum written beside it;
- *  - the counts add up (records held = records inserted) and records_lost = 0.
+ *  - the counts add up (records held = records inserted) and records_lost = 0;
+ *  - stored through neighbour clamping (insert_clamped), which shrinks published radii while
+ *    others read them, every radius stays within the records' range and the rest holds.
  * Runs in the "stress" label, which .ci/run also builds and runs under ThreadSanitizer.
  * ICRENDER_STRESS_SCALE (default 1) multiplies the operation counts; ICRENDER_SOAK_SECONDS
  * turns the 64-thread case into a soak of that many seconds, or of kSoakRecords records when
@@ -31,6 +33,14 @@ double env_number(const char* name, double fallback) {
   return v ? std::atof(v) : fallback;
 }
 
+// How the workers store their records: as they are, or through neighbour clamping
+// (insert_clamped), which also shrinks records other threads published and may be reading.
+enum class Stores { plain, clamped };
+
+// Radii in the stress records lie in [kLeastRadius, kLargestRadius]; the clamp's floor lies
+// inside, so a clamped radius stays within them too.
+constexpr float kLeastRadius = 0.002f, kLargestRadius = 0.052f, kClampFloor = 0.003f;
+
 // A record whose irradiance encodes who made it. Positions follow an additive recurrence
 // (Roberts' R3 sequence) over a global index, so no two records share a position.
 Record make_record(uint32_t thread, uint32_t i) {
@@ -43,7 +53,7 @@ Record make_record(uint32_t thread, uint32_t i) {
   const float z = 2 * rng.uniform() - 1, phi = 2 * kPi * rng.uniform(), s = std::sqrt(1 - z * z);
   r.normal = {s * std::cos(phi), s * std::sin(phi), z};
   r.irradiance = {float(thread + 1), float(i % 1000) + 1.0f, 1.0f};
-  r.radius = 0.002f + 0.05f * rng.uniform();
+  r.radius = kLeastRadius + (kLargestRadius - kLeastRadius) * rng.uniform();
   return r;
 }
 
@@ -60,7 +70,8 @@ struct Outcome {
 constexpr uint64_t kSoakRecords = 1500000;
 
 void hammer(IrradianceCache& cache, int threads, uint32_t per_thread, Outcome& out,
-            double soak_seconds) {
+            double soak_seconds, Stores stores = Stores::plain) {
+  const RadiusFloor floor = [](Vec3) { return kClampFloor; };
   const auto start = std::chrono::steady_clock::now();
   auto worker = [&](int t) {
     Rng rng(uint32_t(t), 99);
@@ -73,7 +84,12 @@ void hammer(IrradianceCache& cache, int threads, uint32_t per_thread, Outcome& o
            out.inserted.load(std::memory_order_relaxed) >= kSoakRecords))
         break;
       const Record r = make_record(uint32_t(t), i);
-      cache.insert(r);
+      if (stores == Stores::plain) {
+        cache.insert(r);
+      } else {
+        Record clamped = r;
+        cache.insert_clamped(clamped, floor);
+      }
       out.inserted.fetch_add(1, std::memory_order_relaxed);  // relaxed: a tally read after the join
       Vec3 e;
       if (cache.lookup(r.position, r.normal, 0, e) && close_to(e, r.irradiance))
@@ -92,7 +108,8 @@ void hammer(IrradianceCache& cache, int threads, uint32_t per_thread, Outcome& o
   for (auto& th : pool) th.join();
 }
 
-void check_variant(CacheVariant variant, int threads, uint32_t per_thread, double soak_seconds = 0) {
+void check_variant(CacheVariant variant, int threads, uint32_t per_thread, double soak_seconds = 0,
+                   Stores stores = Stores::plain) {
   CacheConfig config;
   config.lo = Vec3(0);
   config.hi = Vec3(1);
@@ -101,7 +118,7 @@ void check_variant(CacheVariant variant, int threads, uint32_t per_thread, doubl
   config.max_bytes = size_t(2) << 30;
   auto cache = make_cache(variant, config);
   Outcome out;
-  hammer(*cache, threads, per_thread, out, soak_seconds);
+  hammer(*cache, threads, per_thread, out, soak_seconds, stores);
   cache->end_frame();
   const uint64_t inserted = out.inserted.load(std::memory_order_relaxed);  // relaxed: the workers have been joined
   SCOPED_TRACE(std::string(variant_name(variant)) + " at " + std::to_string(threads) + " threads, " +
@@ -116,11 +133,20 @@ void check_variant(CacheVariant variant, int threads, uint32_t per_thread, doubl
   EXPECT_EQ(tree.records_reserved(), inserted);
   EXPECT_EQ(tree.records_reachable(), inserted);
 
-  uint64_t torn = 0, unfound = 0, visited = 0;
+  uint64_t torn = 0, unfound = 0, visited = 0, shrunk = 0;
   tree.for_each_record([&](uint32_t id) {
     ++visited;
-    const Record r = tree.record(id);
-    if (record_checksum(r) != tree.stored_checksum(id)) ++torn;
+    Record r = tree.record(id);
+    const bool matches = record_checksum(r) == tree.stored_checksum(id);
+    if (stores == Stores::clamped) {
+      // The checksum covers the radius as inserted: a mismatch is a radius a clamp shrank
+      // since, never below the floor nor above what any record was given.
+      EXPECT_GE(r.radius, kLeastRadius);
+      EXPECT_LE(r.radius, kLargestRadius);
+      if (!matches) ++shrunk;
+    } else if (!matches) {
+      ++torn;
+    }
     Vec3 e;
     if (!cache->lookup(r.position, r.normal, 0, e) || !close_to(e, r.irradiance)) {
       ++unfound;
@@ -130,6 +156,10 @@ void check_variant(CacheVariant variant, int threads, uint32_t per_thread, doubl
     }
   });
   EXPECT_EQ(visited, inserted);
+  // LW's shrinks happen in each thread's own tree, and the merge stores the shrunk radius
+  // (no race there, nothing for the checksum to show).
+  if (stores == Stores::clamped && variant != CacheVariant::lw)
+    EXPECT_GT(shrunk, 0u) << "no clamp shrank a published radius: the race went untested";
   EXPECT_EQ(torn, 0u);
   EXPECT_EQ(unfound, 0u);
 }
@@ -152,6 +182,20 @@ INSTANTIATE_TEST_SUITE_P(Variants, SharedCacheStress,
                            return std::string(variant_name(std::get<0>(info.param))) + "_" +
                                   std::to_string(std::get<1>(info.param)) + "threads";
                          });
+
+// Neighbour clamping shrinks published radii while other threads look them up and clamp
+// them too: every radius read stays a valid one, nothing is lost, each thread still finds its
+// own records (under ThreadSanitizer: the shrinks are atomic).
+class ClampedCacheStress : public ::testing::TestWithParam<CacheVariant> {};
+
+TEST_P(ClampedCacheStress, NothingLostRadiiValid) {
+  constexpr int kThreads = 8;
+  check_variant(GetParam(), kThreads, std::max<uint32_t>(200, kPerThreadTotal / kThreads), 0, Stores::clamped);
+}
+
+INSTANTIATE_TEST_SUITE_P(Variants, ClampedCacheStress,
+                         ::testing::Values(CacheVariant::wf, CacheVariant::lck, CacheVariant::lw),
+                         [](const auto& info) { return std::string(variant_name(info.param)); });
 
 TEST(SharedCacheSoak, WaitFreeAt64Threads) {
   const double seconds = env_number("ICRENDER_SOAK_SECONDS", 0);
