@@ -2,7 +2,8 @@
  * test_emitter_groups.cpp: grouping emissive triangles into emitters and choosing among them
  * (light/emitter_groups.h): groups follow connectivity, the choice never takes a group that
  * cannot light the point, its probabilities sum to 1, and choose() picks each group as often
- * as probability() says.
+ * as probability() says; choose() and probability() weigh the groups in columns exactly as the
+ * one-group reference weight() does.
  */
 #include <gtest/gtest.h>
 
@@ -126,6 +127,39 @@ TEST(EmitterGroups, ChoiceFrequenciesMatchProbabilities) {
       EXPECT_EQ(count[g], 0) << "a group that cannot light the point was chosen";
     }
   }
+}
+
+TEST(EmitterGroups, ColumnsWeighAsTheOneGroupReferenceBitForBit) {
+  const ThreeLights s;
+  const EmitterGroups groups(s.scene);
+  Rng rng(11);
+  int zeros = 0, positives = 0;
+  for (int i = 0; i < 4000; ++i) {
+    // Some points on the quads' planes (y = 1, y = 3), where the facing test decides on equality.
+    const float y = i % 4 == 0 ? 1.0f : i % 4 == 1 ? 3.0f : rng.uniform() * 4;
+    const Vec3 p(rng.uniform() * 12 - 6, y, rng.uniform() * 6 - 3);
+    const Vec3 n = normalize(Vec3(rng.uniform() - 0.5f, rng.uniform() - 0.5f, rng.uniform() - 0.5f));
+    float total = 0;
+    for (uint32_t g = 0; g < 3; ++g) total += groups.weight(g, p, n);
+    const GroupChoice c = groups.choose(p, n, rng.uniform());
+    if (!(total > 0)) {
+      EXPECT_EQ(c.probability, 0.0f);
+      continue;
+    }
+    for (uint32_t g = 0; g < 3; ++g) {
+      const float expected = groups.weight(g, p, n) / total;
+      ASSERT_EQ(groups.probability(g, p, n), expected) << "group " << g << " at point " << i;
+      (expected > 0 ? positives : zeros) += 1;
+    }
+    ASSERT_EQ(c.probability, groups.weight(c.group, p, n) / total) << "point " << i;
+  }
+  EXPECT_GT(zeros, 1000);
+  EXPECT_GT(positives, 1000);
+  // The reference itself: power over the squared distance to the centre, above a quad.
+  const EmitterGroup& quad = groups.groups()[0].flat ? groups.groups()[0] : groups.groups()[1];
+  const uint32_t q = groups.groups()[0].flat ? 0 : 1;
+  const Vec3 below = quad.center - Vec3(0, 2, 0);
+  EXPECT_EQ(groups.weight(q, below, {0, 1, 0}), float(quad.power / double(dot(quad.center - below, quad.center - below))));
 }
 
 TEST(EmitterGroups, NoGroupCanLightAPointFacingAwayFromAll) {

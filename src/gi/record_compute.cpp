@@ -105,13 +105,20 @@ int refine_bright_strata(const ShadingContext& ctx, const SurfacePoint& sp, uint
     for (int k = 0; k < N; ++k) {
       const size_t i = size_t(j) * size_t(N) + size_t(k);
       const double others_mean = (total - y[i]) / double(n - 1);
+      // The neighbours' columns wrap around in phi (a remainder per neighbour was most of this
+      // loop's time).
+      const size_t columns[3] = {size_t(k == 0 ? N - 1 : k - 1), size_t(k), size_t(k + 1 == N ? 0 : k + 1)};
       double brightest = 0;
       for (int dj = -1; dj <= 1; ++dj)
         for (int dk = -1; dk <= 1; ++dk) {
           if ((dj == 0 && dk == 0) || j + dj < 0 || j + dj >= M) continue;
-          brightest = std::max(brightest, y[size_t(j + dj) * size_t(N) + size_t((k + dk + N) % N)]);
+          brightest = std::max(brightest, y[size_t(j + dj) * size_t(N) + columns[dk + 1]]);
         }
-      const int more = refine_rays(brightest / (double(kBrightRatio) * others_mean));
+      // brightest / threshold > 1 only where brightest > threshold (division rounds
+      // monotonically): the quotient is taken only for those, and is the same where taken.
+      const double threshold = double(kBrightRatio) * others_mean;
+      if (!(brightest > threshold)) continue;
+      const int more = refine_rays(brightest / threshold);
       if (more > 0) {
         chosen.push_back(uint32_t(i));
         added.push_back(uint8_t(more));

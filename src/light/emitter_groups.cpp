@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <limits>
 #include <numeric>
 #include <unordered_map>
 
@@ -76,6 +77,23 @@ void describe_group(const Scene& scene, const std::vector<EmitterGroups::Triangl
 
 }  // namespace
 
+namespace {
+
+template <class Columns>
+void fill_columns(const std::vector<EmitterGroup>& groups, Columns& c) {
+  for (const EmitterGroup& g : groups) {
+    c.cx.push_back(g.center.x), c.cy.push_back(g.center.y), c.cz.push_back(g.center.z);
+    c.hx.push_back(g.half_extent.x), c.hy.push_back(g.half_extent.y), c.hz.push_back(g.half_extent.z);
+    c.radius2.push_back(g.radius * g.radius);
+    const Vec3 normal = g.flat ? g.plane_normal : Vec3(0);
+    c.nx.push_back(normal.x), c.ny.push_back(normal.y), c.nz.push_back(normal.z);
+    c.offset.push_back(g.flat ? g.plane_offset : -std::numeric_limits<float>::infinity());
+    c.power.push_back(g.power);
+  }
+}
+
+}  // namespace
+
 EmitterGroups::EmitterGroups(const Scene& scene)
     : group_of_(scene.triangle_count(), kNone), entry_of_(scene.triangle_count(), kNone) {
   std::vector<Triangle> emissive;
@@ -136,13 +154,15 @@ EmitterGroups::EmitterGroups(const Scene& scene)
   }
   for (float& c : power_cdf_) c = float(double(c) / total_power);
   if (!power_cdf_.empty()) power_cdf_.back() = 1.0f;
+  if (groups_.size() <= kWeighedGroups) fill_columns(groups_, columns_);
 }
 
 float EmitterGroups::power_share(uint32_t g) const {
   return power_cdf_[g] - (g == 0 ? 0.0f : power_cdf_[g - 1]);
 }
 
-float EmitterGroups::weight(const EmitterGroup& g, Vec3 p, Vec3 n) const {
+float EmitterGroups::weight(uint32_t index, Vec3 p, Vec3 n) const {
+  const EmitterGroup& g = groups_[index];
   const Vec3 to_center = g.center - p;
   const Vec3 reach = g.half_extent;  // the box's farthest corner along n, above its centre:
   const float highest = dot(to_center, n) + reach.x * std::fabs(n.x) + reach.y * std::fabs(n.y) + reach.z * std::fabs(n.z);
@@ -150,6 +170,23 @@ float EmitterGroups::weight(const EmitterGroup& g, Vec3 p, Vec3 n) const {
   if (g.flat && dot(g.plane_normal, p) <= g.plane_offset) return 0;  // behind a one-sided plane
   const float distance2 = std::max(dot(to_center, to_center), g.radius * g.radius);
   return float(g.power / double(distance2));
+}
+
+float EmitterGroups::weigh(Vec3 p, Vec3 n, float* w) const {
+  const Columns& c = columns_;
+  const size_t count = c.power.size();
+  const float ax = std::fabs(n.x), ay = std::fabs(n.y), az = std::fabs(n.z);
+  float total = 0;
+  // weight()'s operations in its order (no reassociation: the same bits), as selects.
+  for (size_t i = 0; i < count; ++i) {
+    const float tx = c.cx[i] - p.x, ty = c.cy[i] - p.y, tz = c.cz[i] - p.z;
+    const float highest = (tx * n.x + ty * n.y + tz * n.z) + c.hx[i] * ax + c.hy[i] * ay + c.hz[i] * az;
+    const bool behind = c.nx[i] * p.x + c.ny[i] * p.y + c.nz[i] * p.z <= c.offset[i];
+    const float distance2 = std::max(tx * tx + ty * ty + tz * tz, c.radius2[i]);
+    const float value = float(c.power[i] / double(distance2));
+    total += w[i] = highest <= 0 || behind ? 0.0f : value;
+  }
+  return total;
 }
 
 GroupChoice EmitterGroups::choose(Vec3 p, Vec3 n, float pick) const {
@@ -161,8 +198,7 @@ GroupChoice EmitterGroups::choose(Vec3 p, Vec3 n, float pick) const {
     return {chosen, power_share(chosen), std::min((pick - lo) / power_share(chosen), kBelowOne)};
   }
   float weights[kWeighedGroups];
-  float total = 0;
-  for (size_t i = 0; i < groups_.size(); ++i) total += weights[i] = weight(groups_[i], p, n);
+  const float total = weigh(p, n, weights);
   if (!(total > 0)) return {};
   const float target = pick * total;
   float below = 0;
@@ -178,9 +214,9 @@ GroupChoice EmitterGroups::choose(Vec3 p, Vec3 n, float pick) const {
 
 float EmitterGroups::probability(uint32_t g, Vec3 p, Vec3 n) const {
   if (groups_.size() > kWeighedGroups) return power_share(g);
-  float total = 0;
-  for (const EmitterGroup& group : groups_) total += weight(group, p, n);
-  return total > 0 ? weight(groups_[g], p, n) / total : 0.0f;
+  float weights[kWeighedGroups];
+  const float total = weigh(p, n, weights);
+  return total > 0 ? weights[g] / total : 0.0f;
 }
 
 const EmitterGroups::Triangle& EmitterGroups::triangle_by_power(const EmitterGroup& g, float& u) const {

@@ -13,6 +13,11 @@
  * or below the point's tangent plane, or flat and facing away. Every group that can light the point keeps a weight
  * above zero, so the estimators stay unbiased. Scenes with more than kWeighedGroups groups use
  * the power shares alone (weighing them all would cost more than it saves).
+ *
+ * Every light sample weighs every group (conference: 6% of its CPU went here), so the weighing
+ * reads a copy of the groups' few fields in columns (Columns) in one branch-free loop, inlined,
+ * instead of a call per group over the whole EmitterGroup; weight() is the same formula for one
+ * group, kept as the reference the tests hold the loop to, bit for bit.
  */
 #pragma once
 #include <cstdint>
@@ -72,9 +77,19 @@ class EmitterGroups {
   // places the point in it, so a pixel's stratified points stay stratified over the whole
   // group (a separate choice would give each triangle of a quad an uneven subset of them).
   const Triangle& triangle_by_power(const EmitterGroup& g, float& u) const;
+  // Group g's weight at (p, n) computed alone: the reference for the columns' loop (weigh).
+  float weight(uint32_t g, Vec3 p, Vec3 n) const;
 
  private:
-  float weight(const EmitterGroup& g, Vec3 p, Vec3 n) const;
+  // The fields weigh() reads, one column per field over the weighed groups. A group that is
+  // not flat has a zero normal and an offset of -inf, so its facing test never rejects it.
+  struct Columns {
+    std::vector<float> cx, cy, cz, hx, hy, hz, radius2, nx, ny, nz, offset;
+    std::vector<double> power;
+  };
+  // Every group's weight at (p, n) into w (kWeighedGroups entries), and their sum, added in
+  // group order as choose() and probability() always did.
+  float weigh(Vec3 p, Vec3 n, float* w) const;
   float power_share(uint32_t g) const;  // the static choice's probability of group g
 
   std::vector<EmitterGroup> groups_;
@@ -82,6 +97,7 @@ class EmitterGroups {
   std::vector<uint32_t> group_of_;      // per scene triangle
   std::vector<uint32_t> entry_of_;      // per scene triangle: its index in triangles_ (emissive ones)
   std::vector<float> power_cdf_;        // per group: the static choice beyond kWeighedGroups
+  Columns columns_;                     // up to kWeighedGroups groups; empty beyond
 };
 
 }  // namespace icr
