@@ -95,8 +95,9 @@ int refine_bright_strata(const ShadingContext& ctx, const SurfacePoint& sp, uint
   const int M = samples.layout.theta, N = samples.layout.phi;
   const size_t n = size_t(M) * size_t(N);
   std::vector<double> y(n);
-  double total = 0;
-  for (size_t i = 0; i < n; ++i) total += y[i] = double(luminance(samples.radiance[i]));
+  for (size_t i = 0; i < n; ++i) y[i] = double(luminance(samples.radiance[i]));
+  double total = 0;  // summed apart, in a register: kept in memory beside the stores it was a chain
+  for (size_t i = 0; i < n; ++i) total += y[i];
   if (!(total > 0)) return 0;
   // Strata to refine and their added rays, chosen from the first rays alone before any is added.
   std::vector<uint32_t> chosen;

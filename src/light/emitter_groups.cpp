@@ -155,6 +155,9 @@ EmitterGroups::EmitterGroups(const Scene& scene)
   for (float& c : power_cdf_) c = float(double(c) / total_power);
   if (!power_cdf_.empty()) power_cdf_.back() = 1.0f;
   if (groups_.size() <= kWeighedGroups) fill_columns(groups_, columns_);
+  for (const Triangle& t : triangles_)
+    geometry_.push_back({scene.vertex(t.tri, 0), scene.vertex(t.tri, 1), scene.vertex(t.tri, 2),
+                         scene.geometric_normal(t.tri), scene.material(t.tri).ke});
 }
 
 float EmitterGroups::power_share(uint32_t g) const {

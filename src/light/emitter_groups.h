@@ -67,6 +67,13 @@ class EmitterGroups {
   uint32_t group_of(uint32_t tri) const { return group_of_[tri]; }
   // The entry of an emissive triangle (one whose group_of is not kNone).
   const Triangle& triangle_of(uint32_t tri) const { return triangles_[entry_of_[tri]]; }
+  // An entry's corners, unit geometric normal and emission, copied from the scene (the same
+  // values): a light sample reads them here, one cache line, instead of through the scene's
+  // index, position and material arrays and a normal computed again per sample.
+  struct Geometry {
+    Vec3 a, b, c, normal, ke;
+  };
+  const Geometry& geometry(const Triangle& t) const { return geometry_[size_t(&t - triangles_.data())]; }
 
   // The group that a point at p with unit normal n samples, for a pick number in [0, 1).
   GroupChoice choose(Vec3 p, Vec3 n, float pick) const;
@@ -96,6 +103,7 @@ class EmitterGroups {
   std::vector<Triangle> triangles_;     // grouped: each group's range is contiguous
   std::vector<uint32_t> group_of_;      // per scene triangle
   std::vector<uint32_t> entry_of_;      // per scene triangle: its index in triangles_ (emissive ones)
+  std::vector<Geometry> geometry_;      // per entry of triangles_
   std::vector<float> power_cdf_;        // per group: the static choice beyond kWeighedGroups
   Columns columns_;                     // up to kWeighedGroups groups; empty beyond
 };

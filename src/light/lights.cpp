@@ -89,21 +89,21 @@ Vec3 Lights::triangle_irradiance(const GroupChoice& choice, Vec3 p, Vec3 n, Vec3
                                  RayCounts& counts) const {
   float u = s.u;  // chooses the triangle, then places the point in it (triangle_by_power)
   const EmitterGroups::Triangle& em = groups_.triangle_by_power(groups_.groups()[choice.group], u);
+  const EmitterGroups::Geometry& shape = groups_.geometry(em);
   float b0, b1;
   uniform_triangle(u, s.v, b0, b1);
-  const Vec3 a = scene_.vertex(em.tri, 0), b = scene_.vertex(em.tri, 1), c = scene_.vertex(em.tri, 2);
-  const Vec3 q = a * b0 + b * b1 + c * (1 - b0 - b1);
+  const Vec3 q = shape.a * b0 + shape.b * b1 + shape.c * (1 - b0 - b1);
   const Vec3 to_light = q - p;
   const float dist2 = dot(to_light, to_light);
   if (!(dist2 > 0)) return Vec3(0);
   const float dist = std::sqrt(dist2);
   const Vec3 wi = to_light / dist;
   const float cos_surface = dot(n, wi);
-  const float cos_light = -dot(scene_.geometric_normal(em.tri), wi);
+  const float cos_light = -dot(shape.normal, wi);
   if (cos_surface <= 0 || cos_light <= 0 || dot(ng, wi) <= 0) return Vec3(0);
   if (accel_.segment_occluded(p, ng, q, RayKind::shadow, counts)) return Vec3(0);
   const float pdf = choice.probability * em.pmf / em.area;  // per unit area
-  return scene_.material(em.tri).ke * (cos_surface * cos_light / (dist2 * pdf));
+  return shape.ke * (cos_surface * cos_light / (dist2 * pdf));
 }
 
 Vec3 Lights::sun_irradiance(Vec3 p, Vec3 n, Vec3 ng, const LightSample& s, RayCounts& counts) const {
@@ -207,15 +207,16 @@ Lights::DirectionSample Lights::area_direction(Vec3 p, Vec3 n, Vec3 ng, const Li
   } else {
     float u = s.u;  // as in triangle_irradiance
     const EmitterGroups::Triangle& em = groups_.triangle_by_power(g, u);
+    const EmitterGroups::Geometry& shape = groups_.geometry(em);
     float b0, b1;
     uniform_triangle(u, s.v, b0, b1);
     d.tri = em.tri;
-    d.origin = scene_.vertex(em.tri, 0) * b0 + scene_.vertex(em.tri, 1) * b1 + scene_.vertex(em.tri, 2) * (1 - b0 - b1);
+    d.origin = shape.a * b0 + shape.b * b1 + shape.c * (1 - b0 - b1);
     const Vec3 to_light = d.origin - p;
     const float dist2 = dot(to_light, to_light);
     if (!(dist2 > 0)) return {};
     d.wi = to_light / std::sqrt(dist2);
-    const float cos_light = -dot(scene_.geometric_normal(em.tri), d.wi);
+    const float cos_light = -dot(shape.normal, d.wi);
     if (cos_light <= 0) return {};
     d.pdf = choice.probability * em.pmf / em.area * dist2 / cos_light;
   }
@@ -252,9 +253,9 @@ float Lights::area_pdf(Vec3 p, Vec3 n, Vec3 ng, uint32_t tri, Vec3 q, Vec3 wi) c
   if (!(probability > 0)) return 0;
   const EmitterGroup& g = groups_.groups()[group];
   if (cone_from(g, p)) return probability / (2 * kPi * cone_one_minus_cos(g, accel_.offset_origin(p, ng, g.center - p)));
-  const float cos_light = std::fabs(dot(scene_.geometric_normal(tri), wi));
-  if (!(cos_light > 0)) return 0;
   const EmitterGroups::Triangle& em = groups_.triangle_of(tri);
+  const float cos_light = std::fabs(dot(groups_.geometry(em).normal, wi));
+  if (!(cos_light > 0)) return 0;
   const Vec3 d = q - p;
   return probability * em.pmf / em.area * dot(d, d) / cos_light;
 }
