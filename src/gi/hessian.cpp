@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "core/math.h"
 
@@ -55,7 +56,13 @@ Sym2 patch_curvature_magnitude(float sin2, float phi) {
 
 Sym2 relative_curvature_bound(const HemisphereSamples& s) {
   const int M = s.layout.theta, N = s.layout.phi;
-  auto radiance = [&](int j, int k) { return double(luminance(s.radiance[size_t(j) * N + size_t((k + N) % N)])); };
+  // Each stratum's luminance once (it was taken five times a stratum, with a remainder each to
+  // wrap phi); the neighbours' columns wrap by comparison.
+  std::vector<double> y(s.radiance.size());
+  for (size_t i = 0; i < y.size(); ++i) y[i] = double(luminance(s.radiance[i]));
+  auto radiance = [&](int j, int k) {
+    return y[size_t(j) * N + size_t(k < 0 ? k + N : k >= N ? k - N : k)];
+  };
   Sym2 sum;
   double radiance_sum = 0;
   for (int j = 0; j < M; ++j)
