@@ -90,6 +90,13 @@ void fill_columns(const std::vector<EmitterGroup>& groups, Columns& c) {
     c.offset.push_back(g.flat ? g.plane_offset : -std::numeric_limits<float>::infinity());
     c.power.push_back(g.power);
   }
+  // Padding to whole lanes of four: behind a plane at +inf, so they weigh 0.
+  while (c.cx.size() % 4 != 0) {
+    for (auto* column : {&c.cx, &c.cy, &c.cz, &c.hx, &c.hy, &c.hz, &c.nx, &c.ny, &c.nz}) column->push_back(0);
+    c.radius2.push_back(1);
+    c.offset.push_back(std::numeric_limits<float>::infinity());
+    c.power.push_back(0);
+  }
 }
 
 }  // namespace
@@ -175,20 +182,47 @@ float EmitterGroups::weight(uint32_t index, Vec3 p, Vec3 n) const {
   return float(g.power / double(distance2));
 }
 
+namespace {
+
+// Four float lanes and two double lanes (GCC's and Clang's vector extensions). Each lane does
+// the scalar operation, in weight()'s order (no reassociation, no fused multiply-add on this
+// target), so every lane's result has weight()'s bits.
+typedef float F4 __attribute__((vector_size(16)));
+typedef double D2 __attribute__((vector_size(16)));
+F4 splat(float x) { return F4{x, x, x, x}; }
+F4 load4(const float* x) {
+  F4 v;
+  std::memcpy(&v, x, sizeof v);
+  return v;
+}
+D2 load2(const double* x) {
+  D2 v;
+  std::memcpy(&v, x, sizeof v);
+  return v;
+}
+
+}  // namespace
+
+static_assert(EmitterGroups::kWeighedGroups % 4 == 0, "weigh() writes whole lanes of four");
+
 float EmitterGroups::weigh(Vec3 p, Vec3 n, float* w) const {
   const Columns& c = columns_;
-  const size_t count = c.power.size();
-  const float ax = std::fabs(n.x), ay = std::fabs(n.y), az = std::fabs(n.z);
-  float total = 0;
-  // weight()'s operations in its order (no reassociation: the same bits), as selects.
-  for (size_t i = 0; i < count; ++i) {
-    const float tx = c.cx[i] - p.x, ty = c.cy[i] - p.y, tz = c.cz[i] - p.z;
-    const float highest = (tx * n.x + ty * n.y + tz * n.z) + c.hx[i] * ax + c.hy[i] * ay + c.hz[i] * az;
-    const bool behind = c.nx[i] * p.x + c.ny[i] * p.y + c.nz[i] * p.z <= c.offset[i];
-    const float distance2 = std::max(tx * tx + ty * ty + tz * tz, c.radius2[i]);
-    const float value = float(c.power[i] / double(distance2));
-    total += w[i] = highest <= 0 || behind ? 0.0f : value;
+  const F4 px = splat(p.x), py = splat(p.y), pz = splat(p.z), nx = splat(n.x), ny = splat(n.y), nz = splat(n.z);
+  const F4 ax = splat(std::fabs(n.x)), ay = splat(std::fabs(n.y)), az = splat(std::fabs(n.z)), zero = splat(0);
+  for (size_t i = 0; i < c.cx.size(); i += 4) {  // padded to whole lanes by groups that weigh 0
+    const F4 tx = load4(&c.cx[i]) - px, ty = load4(&c.cy[i]) - py, tz = load4(&c.cz[i]) - pz;
+    const F4 highest = (tx * nx + ty * ny + tz * nz) + load4(&c.hx[i]) * ax + load4(&c.hy[i]) * ay + load4(&c.hz[i]) * az;
+    const auto behind = load4(&c.nx[i]) * px + load4(&c.ny[i]) * py + load4(&c.nz[i]) * pz <= load4(&c.offset[i]);
+    const F4 d2 = tx * tx + ty * ty + tz * tz, r2 = load4(&c.radius2[i]);
+    const F4 distance2 = d2 < r2 ? r2 : d2;  // std::max(d2, r2)
+    const D2 low = load2(&c.power[i]) / D2{double(distance2[0]), double(distance2[1])};
+    const D2 high = load2(&c.power[i + 2]) / D2{double(distance2[2]), double(distance2[3])};
+    const F4 value{float(low[0]), float(low[1]), float(high[0]), float(high[1])};
+    const F4 out = ((highest <= zero) | behind) ? zero : value;
+    std::memcpy(w + i, &out, sizeof out);
   }
+  float total = 0;  // in group order, as choose() and probability() always added
+  for (size_t i = 0; i < groups_.size(); ++i) total += w[i];
   return total;
 }
 

@@ -15,7 +15,7 @@
  * the power shares alone (weighing them all would cost more than it saves).
  *
  * Every light sample weighs every group (conference: 6% of its CPU went here), so the weighing
- * reads a copy of the groups' few fields in columns (Columns) in one branch-free loop, inlined,
+ * reads a copy of the groups' few fields in columns (Columns), four groups a lane, branch-free,
  * instead of a call per group over the whole EmitterGroup; weight() is the same formula for one
  * group, kept as the reference the tests hold the loop to, bit for bit.
  */
@@ -88,14 +88,15 @@ class EmitterGroups {
   float weight(uint32_t g, Vec3 p, Vec3 n) const;
 
  private:
-  // The fields weigh() reads, one column per field over the weighed groups. A group that is
-  // not flat has a zero normal and an offset of -inf, so its facing test never rejects it.
+  // The fields weigh() reads, one column per field over the weighed groups, padded to a
+  // multiple of 4 (weigh's lanes) by entries that weigh 0. A group that is not flat has a zero
+  // normal and an offset of -inf, so its facing test never rejects it.
   struct Columns {
     std::vector<float> cx, cy, cz, hx, hy, hz, radius2, nx, ny, nz, offset;
     std::vector<double> power;
   };
-  // Every group's weight at (p, n) into w (kWeighedGroups entries), and their sum, added in
-  // group order as choose() and probability() always did.
+  // Every group's weight at (p, n) into w (kWeighedGroups entries, a multiple of 4), four
+  // groups at a time, and their sum, added in group order as choose() and probability() did.
   float weigh(Vec3 p, Vec3 n, float* w) const;
   float power_share(uint32_t g) const;  // the static choice's probability of group g
 
