@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <limits>
 #include <numeric>
 #include <unordered_map>
 
@@ -76,6 +77,30 @@ void describe_group(const Scene& scene, const std::vector<EmitterGroups::Triangl
 
 }  // namespace
 
+namespace {
+
+template <class Columns>
+void fill_columns(const std::vector<EmitterGroup>& groups, Columns& c) {
+  for (const EmitterGroup& g : groups) {
+    c.cx.push_back(g.center.x), c.cy.push_back(g.center.y), c.cz.push_back(g.center.z);
+    c.hx.push_back(g.half_extent.x), c.hy.push_back(g.half_extent.y), c.hz.push_back(g.half_extent.z);
+    c.radius2.push_back(g.radius * g.radius);
+    const Vec3 normal = g.flat ? g.plane_normal : Vec3(0);
+    c.nx.push_back(normal.x), c.ny.push_back(normal.y), c.nz.push_back(normal.z);
+    c.offset.push_back(g.flat ? g.plane_offset : -std::numeric_limits<float>::infinity());
+    c.power.push_back(g.power);
+  }
+  // Padding to whole lanes of four: behind a plane at +inf, so they weigh 0.
+  while (c.cx.size() % 4 != 0) {
+    for (auto* column : {&c.cx, &c.cy, &c.cz, &c.hx, &c.hy, &c.hz, &c.nx, &c.ny, &c.nz}) column->push_back(0);
+    c.radius2.push_back(1);
+    c.offset.push_back(std::numeric_limits<float>::infinity());
+    c.power.push_back(0);
+  }
+}
+
+}  // namespace
+
 EmitterGroups::EmitterGroups(const Scene& scene)
     : group_of_(scene.triangle_count(), kNone), entry_of_(scene.triangle_count(), kNone) {
   std::vector<Triangle> emissive;
@@ -136,13 +161,18 @@ EmitterGroups::EmitterGroups(const Scene& scene)
   }
   for (float& c : power_cdf_) c = float(double(c) / total_power);
   if (!power_cdf_.empty()) power_cdf_.back() = 1.0f;
+  if (groups_.size() <= kWeighedGroups) fill_columns(groups_, columns_);
+  for (const Triangle& t : triangles_)
+    geometry_.push_back({scene.vertex(t.tri, 0), scene.vertex(t.tri, 1), scene.vertex(t.tri, 2),
+                         scene.geometric_normal(t.tri), scene.material(t.tri).ke});
 }
 
 float EmitterGroups::power_share(uint32_t g) const {
   return power_cdf_[g] - (g == 0 ? 0.0f : power_cdf_[g - 1]);
 }
 
-float EmitterGroups::weight(const EmitterGroup& g, Vec3 p, Vec3 n) const {
+float EmitterGroups::weight(uint32_t index, Vec3 p, Vec3 n) const {
+  const EmitterGroup& g = groups_[index];
   const Vec3 to_center = g.center - p;
   const Vec3 reach = g.half_extent;  // the box's farthest corner along n, above its centre:
   const float highest = dot(to_center, n) + reach.x * std::fabs(n.x) + reach.y * std::fabs(n.y) + reach.z * std::fabs(n.z);
@@ -150,6 +180,50 @@ float EmitterGroups::weight(const EmitterGroup& g, Vec3 p, Vec3 n) const {
   if (g.flat && dot(g.plane_normal, p) <= g.plane_offset) return 0;  // behind a one-sided plane
   const float distance2 = std::max(dot(to_center, to_center), g.radius * g.radius);
   return float(g.power / double(distance2));
+}
+
+namespace {
+
+// Four float lanes and two double lanes (GCC's and Clang's vector extensions). Each lane does
+// the scalar operation, in weight()'s order (no reassociation, no fused multiply-add on this
+// target), so every lane's result has weight()'s bits.
+typedef float F4 __attribute__((vector_size(16)));
+typedef double D2 __attribute__((vector_size(16)));
+F4 splat(float x) { return F4{x, x, x, x}; }
+F4 load4(const float* x) {
+  F4 v;
+  std::memcpy(&v, x, sizeof v);
+  return v;
+}
+D2 load2(const double* x) {
+  D2 v;
+  std::memcpy(&v, x, sizeof v);
+  return v;
+}
+
+}  // namespace
+
+static_assert(EmitterGroups::kWeighedGroups % 4 == 0, "weigh() writes whole lanes of four");
+
+float EmitterGroups::weigh(Vec3 p, Vec3 n, float* w) const {
+  const Columns& c = columns_;
+  const F4 px = splat(p.x), py = splat(p.y), pz = splat(p.z), nx = splat(n.x), ny = splat(n.y), nz = splat(n.z);
+  const F4 ax = splat(std::fabs(n.x)), ay = splat(std::fabs(n.y)), az = splat(std::fabs(n.z)), zero = splat(0);
+  for (size_t i = 0; i < c.cx.size(); i += 4) {  // padded to whole lanes by groups that weigh 0
+    const F4 tx = load4(&c.cx[i]) - px, ty = load4(&c.cy[i]) - py, tz = load4(&c.cz[i]) - pz;
+    const F4 highest = (tx * nx + ty * ny + tz * nz) + load4(&c.hx[i]) * ax + load4(&c.hy[i]) * ay + load4(&c.hz[i]) * az;
+    const auto behind = load4(&c.nx[i]) * px + load4(&c.ny[i]) * py + load4(&c.nz[i]) * pz <= load4(&c.offset[i]);
+    const F4 d2 = tx * tx + ty * ty + tz * tz, r2 = load4(&c.radius2[i]);
+    const F4 distance2 = d2 < r2 ? r2 : d2;  // std::max(d2, r2)
+    const D2 low = load2(&c.power[i]) / D2{double(distance2[0]), double(distance2[1])};
+    const D2 high = load2(&c.power[i + 2]) / D2{double(distance2[2]), double(distance2[3])};
+    const F4 value{float(low[0]), float(low[1]), float(high[0]), float(high[1])};
+    const F4 out = ((highest <= zero) | behind) ? zero : value;
+    std::memcpy(w + i, &out, sizeof out);
+  }
+  float total = 0;  // in group order, as choose() and probability() always added
+  for (size_t i = 0; i < groups_.size(); ++i) total += w[i];
+  return total;
 }
 
 GroupChoice EmitterGroups::choose(Vec3 p, Vec3 n, float pick) const {
@@ -161,8 +235,7 @@ GroupChoice EmitterGroups::choose(Vec3 p, Vec3 n, float pick) const {
     return {chosen, power_share(chosen), std::min((pick - lo) / power_share(chosen), kBelowOne)};
   }
   float weights[kWeighedGroups];
-  float total = 0;
-  for (size_t i = 0; i < groups_.size(); ++i) total += weights[i] = weight(groups_[i], p, n);
+  const float total = weigh(p, n, weights);
   if (!(total > 0)) return {};
   const float target = pick * total;
   float below = 0;
@@ -178,9 +251,9 @@ GroupChoice EmitterGroups::choose(Vec3 p, Vec3 n, float pick) const {
 
 float EmitterGroups::probability(uint32_t g, Vec3 p, Vec3 n) const {
   if (groups_.size() > kWeighedGroups) return power_share(g);
-  float total = 0;
-  for (const EmitterGroup& group : groups_) total += weight(group, p, n);
-  return total > 0 ? weight(groups_[g], p, n) / total : 0.0f;
+  float weights[kWeighedGroups];
+  const float total = weigh(p, n, weights);
+  return total > 0 ? weights[g] / total : 0.0f;
 }
 
 const EmitterGroups::Triangle& EmitterGroups::triangle_by_power(const EmitterGroup& g, float& u) const {
