@@ -37,13 +37,20 @@ double env_number(const char* name, double fallback) {
 // (insert_clamped), which also shrinks records other threads published and may be reading.
 enum class Stores { plain, clamped };
 
-// Radii in the stress records lie in [kLeastRadius, kLargestRadius]; the clamp's floor lies
-// inside, so a clamped radius stays within them too.
-constexpr float kLeastRadius = 0.002f, kLargestRadius = 0.052f, kClampFloor = 0.003f;
+// The records' radii and the lookups' accuracy. Plain: small, sparse spheres. Clamped: large
+// radii (a record's clamping ball holds a few same-facing neighbours, whatever the operation
+// count) at a small accuracy (its lookup sphere, a R, still holds almost none); the clamp's
+// floor lies inside the range, so a clamped radius stays within it.
+struct StressShape {
+  float least_radius, largest_radius, accuracy, clamp_floor;
+};
+constexpr StressShape kPlainShape{0.002f, 0.052f, 0.2f, 0.0f};
+constexpr StressShape kClampedShape{0.1f, 0.5f, 0.05f, 0.15f};
+const StressShape& shape_of(Stores stores) { return stores == Stores::plain ? kPlainShape : kClampedShape; }
 
 // A record whose irradiance encodes who made it. Positions follow an additive recurrence
 // (Roberts' R3 sequence) over a global index, so no two records share a position.
-Record make_record(uint32_t thread, uint32_t i) {
+Record make_record(uint32_t thread, uint32_t i, const StressShape& shape) {
   const double u = double(thread) * 1048576.0 + double(i) + 1;
   auto frac = [](double x) { return float(x - std::floor(x)); };
   Rng rng(thread, i, 0x57e55);
@@ -53,7 +60,7 @@ Record make_record(uint32_t thread, uint32_t i) {
   const float z = 2 * rng.uniform() - 1, phi = 2 * kPi * rng.uniform(), s = std::sqrt(1 - z * z);
   r.normal = {s * std::cos(phi), s * std::sin(phi), z};
   r.irradiance = {float(thread + 1), float(i % 1000) + 1.0f, 1.0f};
-  r.radius = kLeastRadius + (kLargestRadius - kLeastRadius) * rng.uniform();
+  r.radius = shape.least_radius + (shape.largest_radius - shape.least_radius) * rng.uniform();
   return r;
 }
 
@@ -71,7 +78,8 @@ constexpr uint64_t kSoakRecords = 1500000;
 
 void hammer(IrradianceCache& cache, int threads, uint32_t per_thread, Outcome& out,
             double soak_seconds, Stores stores = Stores::plain) {
-  const RadiusFloor floor = [](Vec3) { return kClampFloor; };
+  const StressShape& shape = shape_of(stores);
+  const RadiusFloor floor = [&shape](Vec3) { return shape.clamp_floor; };
   const auto start = std::chrono::steady_clock::now();
   auto worker = [&](int t) {
     Rng rng(uint32_t(t), 99);
@@ -83,7 +91,7 @@ void hammer(IrradianceCache& cache, int threads, uint32_t per_thread, Outcome& o
           (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > soak_seconds ||
            out.inserted.load(std::memory_order_relaxed) >= kSoakRecords))
         break;
-      const Record r = make_record(uint32_t(t), i);
+      const Record r = make_record(uint32_t(t), i, shape);
       if (stores == Stores::plain) {
         cache.insert(r);
       } else {
@@ -113,7 +121,7 @@ void check_variant(CacheVariant variant, int threads, uint32_t per_thread, doubl
   CacheConfig config;
   config.lo = Vec3(0);
   config.hi = Vec3(1);
-  config.accuracy = 0.2f;
+  config.accuracy = shape_of(stores).accuracy;
   config.threads = threads;
   config.max_bytes = size_t(2) << 30;
   auto cache = make_cache(variant, config);
@@ -141,8 +149,8 @@ void check_variant(CacheVariant variant, int threads, uint32_t per_thread, doubl
     if (stores == Stores::clamped) {
       // The checksum covers the radius as inserted: a mismatch is a radius a clamp shrank
       // since, never below the floor nor above what any record was given.
-      EXPECT_GE(r.radius, kLeastRadius);
-      EXPECT_LE(r.radius, kLargestRadius);
+      EXPECT_GE(r.radius, kClampedShape.least_radius);
+      EXPECT_LE(r.radius, kClampedShape.largest_radius);
       if (!matches) ++shrunk;
     } else if (!matches) {
       ++torn;
@@ -189,8 +197,9 @@ INSTANTIATE_TEST_SUITE_P(Variants, SharedCacheStress,
 class ClampedCacheStress : public ::testing::TestWithParam<CacheVariant> {};
 
 TEST_P(ClampedCacheStress, NothingLostRadiiValid) {
+  // A fixed 5,000 records, not scaled: each insert reads every record within its large radius.
   constexpr int kThreads = 8;
-  check_variant(GetParam(), kThreads, std::max<uint32_t>(200, kPerThreadTotal / kThreads), 0, Stores::clamped);
+  check_variant(GetParam(), kThreads, 5000 / kThreads, 0, Stores::clamped);
 }
 
 INSTANTIATE_TEST_SUITE_P(Variants, ClampedCacheStress,
