@@ -166,8 +166,9 @@ void check_variant(CacheVariant variant, int threads, uint32_t per_thread, doubl
   EXPECT_EQ(visited, inserted);
   // LW's shrinks happen in each thread's own tree, and the merge stores the shrunk radius
   // (no race there, nothing for the checksum to show).
-  if (stores == Stores::clamped && variant != CacheVariant::lw)
+  if (stores == Stores::clamped && variant != CacheVariant::lw) {
     EXPECT_GT(shrunk, 0u) << "no clamp shrank a published radius: the race went untested";
+  }
   EXPECT_EQ(torn, 0u);
   EXPECT_EQ(unfound, 0u);
 }
