@@ -75,10 +75,6 @@ void describe_group(const Scene& scene, const std::vector<EmitterGroups::Triangl
   g.cone_sampled = !g.flat && area >= 0.4 * 4 * kPi * double(g.radius) * double(g.radius);
 }
 
-}  // namespace
-
-namespace {
-
 template <class Columns>
 void fill_columns(const std::vector<EmitterGroup>& groups, Columns& c) {
   for (const EmitterGroup& g : groups) {
@@ -97,6 +93,23 @@ void fill_columns(const std::vector<EmitterGroup>& groups, Columns& c) {
     c.offset.push_back(std::numeric_limits<float>::infinity());
     c.power.push_back(0);
   }
+}
+
+// Four float lanes and two double lanes (GCC's and Clang's vector extensions). Each lane does
+// the scalar operation, in weight()'s order (no reassociation, no fused multiply-add on this
+// target), so every lane's result has weight()'s bits.
+typedef float F4 __attribute__((vector_size(16)));
+typedef double D2 __attribute__((vector_size(16)));
+F4 splat(float x) { return F4{x, x, x, x}; }
+F4 load4(const float* x) {
+  F4 v;
+  std::memcpy(&v, x, sizeof v);
+  return v;
+}
+D2 load2(const double* x) {
+  D2 v;
+  std::memcpy(&v, x, sizeof v);
+  return v;
 }
 
 }  // namespace
@@ -181,27 +194,6 @@ float EmitterGroups::weight(uint32_t index, Vec3 p, Vec3 n) const {
   const float distance2 = std::max(dot(to_center, to_center), g.radius * g.radius);
   return float(g.power / double(distance2));
 }
-
-namespace {
-
-// Four float lanes and two double lanes (GCC's and Clang's vector extensions). Each lane does
-// the scalar operation, in weight()'s order (no reassociation, no fused multiply-add on this
-// target), so every lane's result has weight()'s bits.
-typedef float F4 __attribute__((vector_size(16)));
-typedef double D2 __attribute__((vector_size(16)));
-F4 splat(float x) { return F4{x, x, x, x}; }
-F4 load4(const float* x) {
-  F4 v;
-  std::memcpy(&v, x, sizeof v);
-  return v;
-}
-D2 load2(const double* x) {
-  D2 v;
-  std::memcpy(&v, x, sizeof v);
-  return v;
-}
-
-}  // namespace
 
 static_assert(EmitterGroups::kWeighedGroups % 4 == 0, "weigh() writes whole lanes of four");
 
